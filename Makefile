@@ -1,0 +1,27 @@
+# Two commands do all the set-up on a fresh machine: `make test` and `make play`.
+PYTHON ?= python3
+VENV   := .venv
+BIN    := $(VENV)/bin
+STAMP  := $(VENV)/.installed
+
+.PHONY: test play check-spec bench clean
+
+$(BIN)/python:
+	$(PYTHON) -m venv $(VENV)
+
+$(STAMP): $(BIN)/python pyproject.toml
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -e '.[test]'
+	touch $(STAMP)
+
+test: $(STAMP)
+	$(BIN)/python -m pytest -q
+
+play: $(STAMP)
+	$(BIN)/vdsg check-spec
+
+check-spec: $(STAMP)
+	$(BIN)/vdsg check-spec
+
+clean:
+	rm -rf $(VENV) build *.egg-info
