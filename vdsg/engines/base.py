@@ -33,6 +33,7 @@ class Units:
     tics_per_decision: int
     player_radius: float  # in the engine's length unit
     fov_deg: float  # horizontal field of view of the rendered frame
+    full_health: float = 100.0  # the health a fresh pilot has, in the engine's own points
 
     @property
     def seconds_per_decision(self) -> float:

@@ -1,0 +1,111 @@
+"""The rule policy actor: π_R over what the facts make pressing (DESIGN §1, "Rule policy").
+
+Each goal is *wanted* or not by a plain rule over the facts; the proposal scores every goal by
+π_R's fixed priority, lifted above all unwanted goals when wanted. spec.select then executes the
+highest-priority wanted goal the contract permits — or, if none is permitted, the highest-priority
+permitted goal. No fitted parameters; the only state is the time of the last hit (for SEARCH).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from vdsg.actors.base import Proposal
+from vdsg.engines.base import Units
+from vdsg.facts import Facts, PickupKind
+from vdsg.spec import GOALS, PRIORITY_SCORES, Goal
+
+WANTED_LIFT = 100.0  # larger than any gap between priority scores
+
+
+@dataclass(frozen=True)
+class RuleThresholds:
+    """Every rule's threshold, in metres, seconds and fractions of full health — never engine units."""
+
+    heal_below: float = 0.5  # of full health, a health pickup anywhere in view
+    heal_near_below: float = 0.8  # of full health, when the pickup is near
+    heal_near_m: float = 4.0
+    retreat_health_below: float = 0.25
+    dodge_within_s: float = 1.0
+    search_after_hit_s: float = 2.0
+    ammo_low_fraction: float = 0.25
+
+
+class RuleActor:
+    """The rule policy as an actor."""
+
+    name = "rules"
+
+    def __init__(self, units: Units, thresholds: RuleThresholds = RuleThresholds()) -> None:
+        self.units = units
+        self.t = thresholds
+        self._last_hit_tic: int | None = None
+
+    def reset(self, seed: int) -> None:
+        self._last_hit_tic = None
+
+    def propose(self, facts: Facts, domain: frozenset[Goal]) -> Proposal:
+        if facts.hit_recently:
+            self._last_hit_tic = facts.tic
+        wanted = self.wanted(facts)
+        scores = tuple(PRIORITY_SCORES[g] + (WANTED_LIFT if g in wanted else 0.0) for g in GOALS)
+        return Proposal(scores, wanted, default_reason="nothing more pressing is permitted")
+
+    # --- the rules -----------------------------------------------------------------------------
+
+    def wanted(self, f: Facts) -> dict[Goal, str]:
+        """Each wanted goal with the sentence that says why."""
+        u, t = self.units, self.t
+        out: dict[Goal, str] = {}
+        full = u.full_health
+        seen = f.visible_enemies()
+        m = u.units_per_metre
+
+        health_in_view = [p for p in f.pickups if p.kind is PickupKind.HEALTH and p.in_view]
+        if health_in_view:
+            p = health_in_view[0]
+            if f.health < t.heal_below * full or (f.health < t.heal_near_below * full and p.distance < t.heal_near_m * m):
+                out[Goal.HEAL] = f"health {f.health:.0f} and a {p.name} in view {p.distance / m:.1f} m away"
+
+        if seen:
+            e = seen[0]
+            arm = next((a for a in f.arms if a.weapon == f.in_hand), None)
+            if arm is not None and e.distance < arm.min_range:
+                out[Goal.RETREAT] = f"{e.kind} {e.distance / m:.1f} m away, inside the {arm.weapon.name.lower()}'s blast"
+            elif f.health < t.retreat_health_below * full and e.distance < 3 * m:
+                out[Goal.RETREAT] = f"health {f.health:.0f} with a {e.kind} {e.distance / m:.1f} m away"
+
+        soon = [x for x in f.threats if x.eta_tics <= t.dodge_within_s * u.tics_per_second]
+        if soon:
+            x = soon[0]
+            side = "left" if x.bearing_deg > 0 else "right"
+            out[Goal.DODGE] = f"a {x.kind} arriving in {x.eta_tics / u.tics_per_second:.1f} s from the {side}"
+
+        if seen and any(a.usable for a in f.arms):
+            e = seen[0]
+            side = "left" if e.bearing_deg > 0 else "right"
+            out[Goal.ATTACK] = f"a {e.kind} in view {e.distance / m:.1f} m away, {abs(e.bearing_deg):.0f}° {side}"
+
+        if not seen and self._last_hit_tic is not None and f.tic - self._last_hit_tic <= t.search_after_hit_s * u.tics_per_second:
+            out[Goal.SEARCH] = "hit without an enemy in view"
+
+        resupply = self._resupply_reason(f)
+        if resupply:
+            out[Goal.RESUPPLY] = resupply
+
+        out[Goal.EXPLORE] = "nothing more pressing: making progress through the map"
+        return out
+
+    def _resupply_reason(self, f: Facts) -> str | None:
+        m = self.units.units_per_metre
+        if f.wanted_weapons:
+            p = f.pickup(f.wanted_weapons[0])
+            if p is not None:
+                return f"a {p.name} on the radar {p.distance / m:.1f} m away, not carried"
+        ranged = [a for a in f.arms if a.melee_range is None and a.capacity]
+        low = not ranged or all((a.ammo or 0) < self.t.ammo_low_fraction * (a.capacity or 1) for a in ranged)
+        if low and f.resupply_ids:
+            p = f.pickup(f.resupply_ids[0])
+            if p is not None:
+                return f"ammunition low and a {p.name} on the radar {p.distance / m:.1f} m away"
+        return None

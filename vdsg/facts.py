@@ -1,0 +1,152 @@
+"""F(s), the situation report: plain facts about one decision, the same shape for every engine.
+
+An engine's situation report (vdsg/situation/) fills these from one Observation; everything after
+it — atoms, the spec, actors, the actuator, the record — reads only these types. Lengths are in the
+engine's own unit (Units.length_unit); bearings are degrees relative to the pilot's heading,
+positive to the left (counter-clockwise), in (-180, 180].
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from enum import Enum
+
+from vdsg.engines.base import Pose
+from vdsg.spec import Weapon
+
+
+class PickupKind(Enum):
+    HEALTH = "health"
+    ARMOUR = "armour"
+    AMMO = "ammo"
+    WEAPON = "weapon"
+    KEY = "key"
+    POWERUP = "powerup"
+    TREASURE = "treasure"
+
+
+@dataclass(frozen=True)
+class Enemy:
+    id: int
+    kind: str
+    x: float
+    y: float
+    distance: float
+    bearing_deg: float
+    in_view: bool  # pixels of it are on screen this frame (the engine's own labels), not just listed
+    faces_pilot: bool
+    radius: float
+    columns: tuple[int, int] | None = None  # leftmost, rightmost screen column when in view
+
+
+@dataclass(frozen=True)
+class Pickup:
+    id: int
+    kind: PickupKind
+    name: str
+    x: float
+    y: float
+    distance: float
+    bearing_deg: float
+    in_view: bool
+    weapon: Weapon | None = None  # for WEAPON pickups
+    key: str | None = None  # colour, for KEY pickups
+    feeds: tuple[Weapon, ...] = ()  # for AMMO pickups: the weapons this ammunition feeds
+
+
+@dataclass(frozen=True)
+class Threat:
+    """A projectile on its way: it will pass within `miss_distance` of the pilot in `eta_tics`."""
+
+    id: int
+    kind: str
+    distance: float
+    bearing_deg: float
+    eta_tics: float
+    miss_distance: float
+
+
+@dataclass(frozen=True)
+class Arm:
+    """One carried weapon: its ammunition (None when it needs none) and its place in the ranking."""
+
+    weapon: Weapon
+    ammo: int | None
+    rank: int  # lower is better
+    min_range: float = 0.0  # closer than this it hurts the pilot (rockets)
+    melee_range: float | None = None  # only reaches this far (fist, chainsaw, knife)
+    capacity: int | None = None  # the most ammunition its pool holds
+
+    @property
+    def usable(self) -> bool:
+        return self.ammo is None or self.ammo > 0
+
+
+@dataclass(frozen=True)
+class Facts:
+    """Everything the runtime knows about one decision."""
+
+    tic: int
+    pose: Pose
+    health: float
+    armour: float | None
+    in_hand: Weapon | None
+    arms: tuple[Arm, ...]  # carried weapons, best first
+    weapon_ready: bool
+    enemies: tuple[Enemy, ...]
+    pickups: tuple[Pickup, ...]
+    threats: tuple[Threat, ...]
+    damage_taken: float  # since the previous decision
+    ground_behind: bool
+    keys_held: frozenset[str]
+    range_profile: tuple[float, ...] | None  # distance to the first obstacle per view column sector
+    counters: dict[str, float] = field(default_factory=dict)
+    wanted_weapons: tuple[int, ...] = ()  # pickup ids of guns worth fetching, nearest first
+    resupply_ids: tuple[int, ...] = ()  # pickup ids that RESUPPLY may route to, nearest first
+
+    @property
+    def carried(self) -> frozenset[Weapon]:
+        return frozenset(a.weapon for a in self.arms)
+
+    @property
+    def hit_recently(self) -> bool:
+        return self.damage_taken > 0
+
+    def visible_enemies(self) -> tuple[Enemy, ...]:
+        return tuple(e for e in self.enemies if e.in_view)
+
+    def pickup(self, pickup_id: int) -> Pickup | None:
+        return next((p for p in self.pickups if p.id == pickup_id), None)
+
+    def to_json(self) -> dict:
+        """A compact rendering for the record (the atoms are recorded separately and in full)."""
+        return {
+            "tic": self.tic,
+            "health": self.health,
+            "armour": self.armour,
+            "in_hand": None if self.in_hand is None else self.in_hand.name.lower(),
+            "ammo": {a.weapon.name.lower(): a.ammo for a in self.arms},
+            "enemies_in_view": [
+                {"id": e.id, "kind": e.kind, "distance": round(e.distance, 1), "bearing_deg": round(e.bearing_deg, 1)}
+                for e in self.visible_enemies()
+            ],
+            "damage_taken": self.damage_taken,
+            "keys": sorted(self.keys_held),
+        }
+
+
+def relative_bearing(pose: Pose, x: float, y: float) -> float:
+    """Bearing of (x, y) from the pilot, degrees, positive to the left, in (-180, 180]."""
+    absolute = math.degrees(math.atan2(y - pose.y, x - pose.x))
+    return wrap_deg(absolute - pose.angle_deg)
+
+
+def wrap_deg(angle: float) -> float:
+    """An angle in (-180, 180]."""
+    wrapped = math.fmod(angle, 360.0)
+    if wrapped <= -180.0:
+        wrapped += 360.0
+    elif wrapped > 180.0:
+        wrapped -= 360.0
+    return wrapped
