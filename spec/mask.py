@@ -21,31 +21,29 @@ from .weapons import NO_WEAPON
 
 def combined_removes(lg: Logic, atoms: Atoms, orders: Sequence[Order]) -> ButtonMask:
     """β of the conjunction: every button some order in force removes (refused orders remove none)."""
-    return tuple(
-        lg.or_(*(lg.and_(in_force(lg, o, atoms), removes(lg, o, atoms)[b]) for o in orders)) for b in BUTTONS
-    )
+    each = [(in_force(lg, o, atoms), removes(lg, o, atoms)) for o in orders]  # once per order, not per button
+    return tuple(lg.or_(*(lg.and_(on, gone[b]) for on, gone in each)) for b in BUTTONS)
 
 
 def weapon_selects(lg: Logic, atoms: Atoms, orders: Sequence[Order]) -> ButtonMask:
     """The selects an order in force asks for: its weapon carried and not already in hand."""
 
+    wanted = []  # per order, once: (it asks for its weapon's select, that weapon's slot)
+    for o in orders:
+        w = names_weapon(lg, o)
+        asks = lg.and_(
+            in_force(lg, o, atoms),
+            lg.not_(w == NO_WEAPON),
+            pick(lg, atoms.carried, w),
+            lg.not_(atoms.in_hand == w),
+        )
+        wanted.append((asks, slot_of(lg, w)))
+
     def asked(b: Button) -> Any:
         if b not in WEAPON_SELECT:
             return lg.false()
         slot = int(b) - int(Button.SELECT_1) + 1
-        wants = []
-        for o in orders:
-            w = names_weapon(lg, o)
-            wants.append(
-                lg.and_(
-                    in_force(lg, o, atoms),
-                    lg.not_(w == NO_WEAPON),
-                    slot_of(lg, w) == slot,
-                    pick(lg, atoms.carried, w),
-                    lg.not_(atoms.in_hand == w),
-                )
-            )
-        return lg.or_(*wants)
+        return lg.or_(*(lg.and_(asks, own == slot) for asks, own in wanted))
 
     return tuple(asked(b) for b in BUTTONS)
 

@@ -14,10 +14,8 @@ from .receipts import in_force
 
 def combined_permits(lg: Logic, atoms: Atoms, orders: Sequence[Order]) -> GoalMask:
     """Γ of the conjunction: what every order in force still permits (refused orders permit all)."""
-    return tuple(
-        lg.and_(*(lg.or_(lg.not_(in_force(lg, o, atoms)), permits(lg, o, atoms)[g]) for o in orders))
-        for g in GOALS
-    )
+    each = [(in_force(lg, o, atoms), permits(lg, o, atoms)) for o in orders]  # once per order, not per goal
+    return tuple(lg.and_(*(lg.or_(lg.not_(on), allowed[g]) for on, allowed in each)) for g in GOALS)
 
 
 def fallback(lg: Logic, admissible: GoalMask) -> GoalMask:
