@@ -1,0 +1,59 @@
+"""Order intake: operator text -> spec orders, or a refusal that names its cause (DESIGN §2).
+
+The public surface, re-exported from the modules that own it:
+
+    parse_phrase(text) -> Phrase              parse.py     clauses with source spans, or UnparseableError
+    compile_clause(clause) -> Order           compile.py   through spec.orders constructors only
+    compile_phrase(phrase) -> list[Order]     compile.py   one Order per ORDER clause
+    StandingOrders().intake(text)             standing.py  -> IntakeResult (accepted / repeated /
+                                                           cancelled, or refusal); .orders for the spec
+    conflict_oracle().conflicts_among(orders) conflicts.py the minimal conflicting clause sets
+    explain(order) -> Meaning                 meaning.py   goals, buttons, weapon, precondition in words
+
+Refusals (refusals.py) are IntakeError subclasses, one per cause: UnparseableError,
+ContradictoryError, ExcludedByOrderError, NotStandingError. Z3 is imported only by the modules that
+ask it (conflicts, meaning, symbolic), and only when a question needs it.
+"""
+
+from .compile import compile_clause, compile_phrase
+from .conflicts import UNIVERSE, Conflict, ConflictTable, Reason, conflict_oracle
+from .meaning import Meaning, explain
+from .parse import Action, Clause, Phrase, parse_phrase
+from .refusals import (
+    Cause,
+    ContradictoryError,
+    ExcludedByOrderError,
+    Exclusion,
+    IntakeRefusal,
+    NamedConflict,
+    NotStandingError,
+    UnparseableError,
+)
+from .standing import IntakeResult, StandingOrder, StandingOrders
+
+__all__ = [
+    "UNIVERSE",
+    "Action",
+    "Cause",
+    "Clause",
+    "Conflict",
+    "ConflictTable",
+    "ContradictoryError",
+    "ExcludedByOrderError",
+    "Exclusion",
+    "IntakeRefusal",
+    "IntakeResult",
+    "Meaning",
+    "NamedConflict",
+    "NotStandingError",
+    "Phrase",
+    "Reason",
+    "StandingOrder",
+    "StandingOrders",
+    "UnparseableError",
+    "compile_clause",
+    "compile_phrase",
+    "conflict_oracle",
+    "explain",
+    "parse_phrase",
+]
