@@ -48,6 +48,7 @@ class Query:
     scenario: Scenario
     domain: tuple[Any, ...]
     parts: dict[str, Any]
+    build_seconds: float
 
     @property
     def negation(self) -> Any:
@@ -60,11 +61,12 @@ class Query:
 
 def pose(obligation: Obligation) -> Query:
     """Build the query from the spec functions as they are now (so a patched mutant is what is checked)."""
+    started = time.perf_counter()
     sym = Symbols()
     scenario = obligation.quantify(sym)
     parts = obligation.parts(LG, scenario)
     simplified = {name: z3.simplify(as_term(term)) for name, term in parts.items()}
-    return Query(obligation, scenario, tuple(sym.domain), simplified)
+    return Query(obligation, scenario, tuple(sym.domain), simplified, time.perf_counter() - started)
 
 
 @dataclass(frozen=True)
@@ -159,16 +161,14 @@ def make_solver(timeout_s: float) -> Any:
     return solver
 
 
-def discharge(obligation: Obligation, timeout_s: float = DEFAULT_TIMEOUT_S) -> Result:
-    """Prove one obligation or return its replayed counterexample."""
+def discharge(obligation: Obligation, timeout_s: float = DEFAULT_TIMEOUT_S, query: Query | None = None) -> Result:
+    """Prove one obligation or return its replayed counterexample (`query`: one already posed)."""
+    query = query or pose(obligation)
     started = time.perf_counter()
-    query = pose(obligation)
     solver = make_solver(timeout_s)
     solver.add(*query.assertions)
-    built = time.perf_counter()
     answer = solver.check()
-    solved = time.perf_counter()
-    build_s, solve_s = built - started, solved - built
+    build_s, solve_s = query.build_seconds, time.perf_counter() - started
     if answer == z3.unsat:
         return Result(obligation, PROVED, build_s, solve_s)
     if answer != z3.sat:
@@ -235,9 +235,9 @@ def replay(query: Query, model: Any) -> Counterexample:
     return Counterexample(concrete, failed, solver_failed, details)
 
 
-def smt2(obligation: Obligation) -> str:
-    """The obligation as an SMT-LIB 2 script: domain and negated property; `(check-sat)` must say unsat."""
-    query = pose(obligation)
+def smt2(query: Query) -> str:
+    """A posed obligation as an SMT-LIB 2 script: domain and negated property; `(check-sat)` must say unsat."""
+    obligation = query.obligation
     solver = z3.Solver()
     solver.add(*query.assertions)
     header = (

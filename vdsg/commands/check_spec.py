@@ -33,14 +33,14 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     import z3
 
-    from vdsg.proofs.discharge import discharge_all
+    from vdsg.proofs.discharge import discharge, pose
 
     if args.timeout <= 0:
         raise VdsgError(f"--timeout must be positive, not `{args.timeout:g}`")
-    obligations = selected(args.only)
+    queries = [pose(ob) for ob in selected(args.only)]
     if args.smt2 is not None:
-        write_smt2(obligations, args.smt2)
-    results = discharge_all(obligations, timeout_s=args.timeout)
+        write_smt2(queries, args.smt2)
+    results = [discharge(q.obligation, timeout_s=args.timeout, query=q) for q in queries]
     if args.json:
         json.dump(report(results, z3.get_version_string()), sys.stdout, indent=2, ensure_ascii=False)
         print()
@@ -59,14 +59,14 @@ def selected(ids: Sequence[str]) -> list:
     return [ob for ob in OBLIGATIONS if not ids or ob.id in ids]
 
 
-def write_smt2(obligations: Sequence[Any], directory: Path) -> None:
+def write_smt2(queries: Sequence[Any], directory: Path) -> None:
     """One `<id>.smt2` per obligation; each says unsat when the obligation holds."""
     from vdsg.proofs.discharge import smt2
 
     try:
         directory.mkdir(parents=True, exist_ok=True)
-        for ob in obligations:
-            (directory / f"{ob.id}.smt2").write_text(smt2(ob), encoding="utf-8")
+        for q in queries:
+            (directory / f"{q.obligation.id}.smt2").write_text(smt2(q), encoding="utf-8")
     except OSError as exc:
         raise VdsgError(f"cannot write smt2 files into `{directory}`: {exc.strerror or exc}") from None
 
