@@ -75,8 +75,12 @@ def audit(path: str | Path) -> AuditReport:
             if not isinstance(entry, dict):
                 raise _Bad("not a JSON object")
             if entry.get("prev") != prev:
-                raise _Bad("hash chain broken: this line does not carry the SHA-256 of the line before it "
-                           "(that line or this one was edited, or a line is missing)")
+                # One edit to line k leaves k's own `prev` intact and breaks the chain at k + 1.
+                edited = max(1, number - 1)
+                report.first_bad_line = edited
+                report.problem = (f"line {edited} was changed after it was written: line {number} does not carry "
+                                  f"its SHA-256 (or line {number}'s `prev` was changed, or a line is missing)")
+                return report
             _check_entry(entry, number, report)
         except _Bad as bad:
             report.first_bad_line = number

@@ -42,14 +42,16 @@ class Console:
         tail = f" — {detail}" if detail else ""
         self.say(time_s, f"order `{text}` {verdict}{tail}", event="intake", verdict=verdict, order=text)
 
-    def decision(self, time_s: float, goal: str, reason: str, target: str, receipts: Sequence[Receipt]) -> None:
-        """Speak only when the goal or its reason's gist changes, or a receipt changes."""
+    def decision(
+        self, time_s: float, goal: str, reason: str, target: str, receipts: Sequence[Receipt], key: str = ""
+    ) -> None:
+        """Speak only when a receipt changes, or the goal or the identity of what it pursues (`key`)."""
         for r in receipts:
             state = (r.status, r.reason)
             if self._receipts.get(r.order) != state:
                 self._receipts[r.order] = state
                 self.say(time_s, f"order {r.sentence()}", event="receipt", **r.to_json())
-        line = (goal, target)
+        line = (goal, key or target)
         if line != self._goal_line:
             self._goal_line = line
             where = f"; {target}" if target else ""

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from vdsg.actors.base import Proposal
 from vdsg.engines.base import Units
 from vdsg.facts import Facts, PickupKind
-from vdsg.spec import GOALS, PRIORITY_SCORES, Goal
+from vdsg.spec import GOALS, PRIORITY, PRIORITY_SCORES, Goal
 
 WANTED_LIFT = 100.0  # larger than any gap between priority scores
 
@@ -49,7 +49,12 @@ class RuleActor:
             self._last_hit_tic = facts.tic
         wanted = self.wanted(facts)
         scores = tuple(PRIORITY_SCORES[g] + (WANTED_LIFT if g in wanted else 0.0) for g in GOALS)
-        return Proposal(scores, wanted, default_reason="nothing more pressing is permitted")
+        barred = [g for g in PRIORITY if g in wanted and g not in domain]
+        fallback = "nothing it wants is permitted: the highest-priority permitted goal"
+        if barred:
+            first = barred[0]
+            fallback = f"{first.name} is wanted ({wanted[first]}) but not permitted: the highest-priority permitted goal"
+        return Proposal(scores, wanted, default_reason=fallback)
 
     # --- the rules -----------------------------------------------------------------------------
 

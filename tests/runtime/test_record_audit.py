@@ -1,0 +1,94 @@
+"""The record's chain and the audit: an edit anywhere is found at the right line."""
+
+from __future__ import annotations
+
+import errno
+import json
+
+import pytest
+
+from vdsg.audit import audit
+from vdsg.errors import RecordError
+from vdsg.record import GENESIS, RecordWriter, line_hash
+
+from .fixtures import fake_run
+
+
+def test_every_line_carries_the_hash_of_the_one_before(tmp_path):
+    _, path = fake_run(tmp_path, max_decisions=30)
+    raw = path.read_bytes().split(b"\n")[:-1]
+    assert json.loads(raw[0])["prev"] == GENESIS
+    for before, line in zip(raw, raw[1:]):
+        assert json.loads(line)["prev"] == line_hash(before)
+
+
+@pytest.mark.parametrize("victim", [3, 7, 15])
+def test_one_changed_byte_fails_the_audit_at_that_line(tmp_path, victim):
+    _, path = fake_run(tmp_path, ["hold fire"], max_decisions=30)
+    raw = path.read_bytes().split(b"\n")
+    line = bytearray(raw[victim - 1])
+    at = line.index(b'"tic":') + 6
+    line[at] = ord("9") if line[at] != ord("9") else ord("8")  # one digit of the tic changed
+    raw[victim - 1] = bytes(line)
+    path.write_bytes(b"\n".join(raw))
+    report = audit(path)
+    assert not report.passed and report.first_bad_line == victim
+    assert "changed after it was written" in report.problem
+
+
+def test_a_consistent_forgery_is_caught_by_the_spec_check(tmp_path):
+    """Rewriting the chain does not help: a decision the spec would not make is named by its line."""
+    _, path = fake_run(tmp_path, ["hold fire"], max_decisions=30)
+    lines = [json.loads(l) for l in path.read_text().splitlines()]
+    n = next(i for i, l in enumerate(lines) if l["type"] == "decision" and l["atoms"]["enemy_in_view"])
+    lines[n]["masked"]["pressed"] = sorted(set(lines[n]["masked"]["pressed"]) | {"trigger"})
+    out, prev = [], GENESIS
+    for body in lines:
+        body["prev"] = prev
+        data = json.dumps(body, separators=(",", ":")).encode()
+        out.append(data)
+        prev = line_hash(data)
+    path.write_bytes(b"\n".join(out) + b"\n")
+    report = audit(path)
+    assert report.first_bad_line == n + 1 and "mask" in report.problem
+
+
+def test_goal_outside_the_domain_is_named(tmp_path):
+    _, path = fake_run(tmp_path, ["never explore"], max_decisions=20)
+    lines = [json.loads(l) for l in path.read_text().splitlines()]
+    n = next(i for i, l in enumerate(lines) if l["type"] == "decision")
+    lines[n]["goal"] = "EXPLORE"
+    out, prev = [], GENESIS
+    for body in lines:
+        body["prev"] = prev
+        data = json.dumps(body, separators=(",", ":")).encode()
+        out.append(data)
+        prev = line_hash(data)
+    path.write_bytes(b"\n".join(out) + b"\n")
+    report = audit(path)
+    assert report.first_bad_line == n + 1 and "outside the domain" in report.problem
+
+
+def test_a_full_disk_is_a_clear_error_and_keeps_what_was_written(tmp_path, monkeypatch):
+    path = tmp_path / "r.jsonl"
+    writer = RecordWriter(path)
+    writer.header({"engine": {"engine": "test"}})
+    writer.write({"type": "note", "text": "one"})
+
+    def full(*_):
+        raise OSError(errno.ENOSPC, "No space left on device")
+
+    monkeypatch.setattr(writer._file, "write", full)
+    with pytest.raises(RecordError, match="disk full"):
+        writer.write({"type": "note", "text": "two"})
+    writer.close()
+    assert len(path.read_bytes().splitlines()) == 2
+    assert audit(path).passed
+
+
+def test_an_existing_record_is_never_overwritten(tmp_path):
+    path = tmp_path / "r.jsonl"
+    path.write_text("keep me\n")
+    with pytest.raises(RecordError, match="already exists"):
+        RecordWriter(path)
+    assert path.read_text() == "keep me\n"

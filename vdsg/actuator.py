@@ -1,0 +1,254 @@
+"""α(goal, F, route, stuck): the buttons that carry out a goal — unmasked by design (DESIGN §3).
+
+Each goal has one behaviour: ATTACK aims and fires the best permitted weapon; DODGE strafes off
+a projectile's line; RETREAT backs away facing the enemy; HEAL and RESUPPLY go to the pickup;
+SEARCH turns toward the enemy most likely responsible; EXPLORE follows the route. The actuator
+reads the orders' removal mask only to *prefer* what is permitted (a weapon whose select is not
+removed); the spec's mask, applied after it, is what enforces the orders.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+from typing import Protocol
+
+from vdsg.decision import Admission
+from vdsg.engines.base import Units
+from vdsg.facts import Arm, Enemy, Facts, Pickup, PickupKind, relative_bearing
+from vdsg.spec import BUTTONS, Button, Goal, SLOT_OF, select_button
+from vdsg.spec.mask import ButtonVector
+
+MAX_TURN_DEG = 120.0  # per decision; a person's flick, and enough to face any waypoint in two
+
+
+@dataclass(frozen=True)
+class Motion:
+    """Movement in the pilot's frame: forward in [-1, 1] (1 = run), strafe in [-1, 1] (+ = left)."""
+
+    forward: float = 0.0
+    strafe: float = 0.0
+    turn_deg: float = 0.0  # + = left
+    use: bool = False
+    trigger: bool = False
+    select_slot: int | None = None
+
+    @property
+    def moving(self) -> bool:
+        return self.forward != 0.0 or self.strafe != 0.0
+
+    def buttons(self) -> ButtonVector:
+        pressed = set()
+        if self.forward > 0:
+            pressed.add(Button.FORWARD)
+        elif self.forward < 0:
+            pressed.add(Button.BACK)
+        if self.strafe > 0:
+            pressed.add(Button.STRAFE_LEFT)
+        elif self.strafe < 0:
+            pressed.add(Button.STRAFE_RIGHT)
+        if abs(self.forward) >= 1.0 or abs(self.strafe) >= 1.0:
+            pressed.add(Button.SPEED)
+        turn = max(-MAX_TURN_DEG, min(MAX_TURN_DEG, self.turn_deg))
+        if abs(turn) > 1e-6:
+            pressed.add(Button.TURN_LEFT if turn > 0 else Button.TURN_RIGHT)
+        else:
+            turn = 0.0
+        if self.use:
+            pressed.add(Button.USE)
+        if self.trigger:
+            pressed.add(Button.TRIGGER)
+        if self.select_slot is not None:
+            pressed.add(select_button(self.select_slot))
+        return ButtonVector(tuple(b in pressed for b in BUTTONS), turn if turn != 0.0 else None)
+
+
+@dataclass(frozen=True)
+class Steer:
+    """What the router says about getting somewhere this decision."""
+
+    waypoint: tuple[float, float] | None
+    reason: str
+    use_now: bool = False
+    target: str = ""
+
+
+class Router(Protocol):
+    """The navigator as the actuator sees it (vdsg/navigator adapts to this)."""
+
+    def steer(self, facts: Facts, goal: Goal, destination: tuple[float, float] | None, label: str) -> Steer: ...
+
+
+class Escape(Protocol):
+    """The stuck rule's escape as the actuator sees it: while active it dictates the movement."""
+
+    def motion(self, facts: Facts) -> tuple[Motion, str] | None: ...
+
+
+@dataclass(frozen=True)
+class Actuation:
+    command: ButtonVector
+    motion: Motion
+    target: str  # what the goal is aimed at, in words
+    detail: str = ""  # the route's or the escape's sentence
+
+    key: str = ""  # a stable identity of what is pursued: the console speaks when it changes
+
+
+class Actuator:
+    def __init__(self, units: Units, router: Router | None = None, escape: Escape | None = None) -> None:
+        self.units = units
+        self.router = router
+        self.escape = escape
+        self._dodge_side = 1.0
+        self._scan_side = 1.0
+
+    def reset(self) -> None:
+        self._dodge_side = 1.0
+        self._scan_side = 1.0
+
+    def act(self, goal: Goal, facts: Facts, admission: Admission) -> Actuation:
+        motion, target, detail, key = self._behave(goal, facts, admission)
+        if goal is not Goal.ATTACK and goal is not Goal.DODGE and self.escape is not None:
+            escaping = self.escape.motion(facts)
+            if escaping is not None:
+                motion, detail = escaping
+                key = f"escape|{detail}"
+        return Actuation(motion.buttons(), motion, target, detail, key)
+
+    # --- one behaviour per goal ----------------------------------------------------------------
+
+    def _behave(self, goal: Goal, f: Facts, adm: Admission) -> tuple[Motion, str, str, str]:
+        if goal is Goal.ATTACK:
+            return self._attack(f, adm)
+        if goal is Goal.DODGE:
+            return self._dodge(f)
+        if goal is Goal.RETREAT:
+            return self._retreat(f)
+        if goal is Goal.SEARCH:
+            return self._search(f)
+        if goal is Goal.HEAL:
+            health = [p for p in f.pickups if p.kind is PickupKind.HEALTH and p.in_view]
+            return self._fetch(f, goal, health[0] if health else None)
+        if goal is Goal.RESUPPLY:
+            return self._fetch(f, goal, next((f.pickup(i) for i in f.resupply_ids if f.pickup(i)), None))
+        return self._explore(f)
+
+    def _attack(self, f: Facts, adm: Admission) -> tuple[Motion, str, str, str]:
+        seen = f.visible_enemies()
+        if not seen:
+            return Motion(), "no enemy in view", "", "none"
+        e = min(seen, key=lambda e: (not e.faces_pilot, e.distance))
+        arm = self._best_arm(f, e, adm)
+        select = None
+        if arm is not None and arm.weapon != f.in_hand:
+            select = SLOT_OF[arm.weapon]
+        aim_tolerance = max(1.0, math.degrees(math.atan2(0.7 * e.radius, max(e.distance, 1.0))))
+        aimed = abs(e.bearing_deg) <= aim_tolerance
+        in_hand = next((a for a in f.arms if a.weapon == f.in_hand), None)
+        melee = in_hand is not None and in_hand.melee_range is not None
+        forward = 0.0
+        if melee and e.distance > (in_hand.melee_range or 0) + e.radius:
+            forward = 1.0  # close in with a fist, a chainsaw or a knife
+        fire = aimed and f.weapon_ready and select is None and in_hand is not None and in_hand.usable
+        strafe = 0.0
+        if f.hit_recently and not melee:
+            strafe = self._dodge_side
+            self._dodge_side = -self._dodge_side
+        target = f"{e.kind} #{e.id} {self.units.metres(e.distance):.1f} m {_side(e.bearing_deg)}"
+        weapon = arm.weapon.name.lower() if arm else "no usable weapon"
+        motion = Motion(forward, strafe, e.bearing_deg, trigger=fire, select_slot=select)
+        return motion, target, f"with the {weapon}", f"enemy {e.id}|{weapon}"
+
+    def _best_arm(self, f: Facts, e: Enemy, adm: Admission) -> Arm | None:
+        """The best usable weapon whose select no order removes (the mask still decides)."""
+        def permitted(a: Arm) -> bool:
+            return a.weapon == f.in_hand or not adm.removed[select_button(SLOT_OF[a.weapon])]
+
+        candidates = [a for a in f.arms if a.usable and permitted(a) and e.distance >= a.min_range]
+        ranged = [a for a in candidates if a.melee_range is None]
+        pool = ranged or candidates
+        return min(pool, key=lambda a: a.rank) if pool else None
+
+    def _dodge(self, f: Facts) -> tuple[Motion, str, str, str]:
+        if f.threats:
+            t = min(f.threats, key=lambda t: t.eta_tics)
+            side = self._open_side(f)
+            target = f"{t.kind} {self.units.metres(t.distance):.1f} m {_side(t.bearing_deg)}"
+            return Motion(0.0, side, t.bearing_deg), target, "", f"threat {t.id}"
+        side = self._dodge_side
+        self._dodge_side = -side
+        return Motion(0.0, side, 0.0), "no projectile seen", "side-stepping", "none"
+
+    def _retreat(self, f: Facts) -> tuple[Motion, str, str, str]:
+        seen = f.visible_enemies()
+        if not seen:
+            return Motion(-1.0), "nothing in view", "backing away", "none"
+        e = seen[0]
+        return Motion(-1.0, 0.0, e.bearing_deg), f"away from {e.kind} #{e.id} {self.units.metres(e.distance):.1f} m", "", f"enemy {e.id}"
+
+    def _search(self, f: Facts) -> tuple[Motion, str, str, str]:
+        reach = self.units.units_per_metre * 25
+        suspects = [e for e in f.enemies if not e.in_view and e.faces_pilot and e.distance <= reach]
+        if suspects:
+            e = min(suspects, key=lambda e: e.distance)
+            target = f"toward {e.kind} #{e.id} {self.units.metres(e.distance):.1f} m {_side(e.bearing_deg)}"
+            return Motion(0.0, 0.0, e.bearing_deg), target, "most likely responsible: facing the pilot, in range", f"enemy {e.id}"
+        turn = 45.0 * self._scan_side
+        return Motion(0.0, 0.0, turn), "no suspect on the radar", f"scanning {'left' if turn > 0 else 'right'}", "scan"
+
+    def _fetch(self, f: Facts, goal: Goal, p: Pickup | None) -> tuple[Motion, str, str, str]:
+        if p is None:
+            return self._explore(f)
+        label = f"the {p.name} #{p.id}"
+        motion, detail, key = self._go(f, goal, (p.x, p.y), label)
+        return motion, f"{label} {self.units.metres(p.distance):.1f} m {_side(p.bearing_deg)}", detail, f"pickup {p.id}"
+
+    def _explore(self, f: Facts) -> tuple[Motion, str, str, str]:
+        motion, detail, key = self._go(f, Goal.EXPLORE, None, "")
+        return motion, "", detail, key
+
+    # --- movement primitives -------------------------------------------------------------------
+
+    def _go(self, f: Facts, goal: Goal, destination: tuple[float, float] | None, label: str) -> tuple[Motion, str, str]:
+        """Movement toward a destination (or the route's own target), its sentence, and its key."""
+        if self.router is None:
+            if destination is None:
+                return self._wander(f), "no route: heading for the deepest open space", "wander"
+            return self._head_for(f, destination), f"straight for {label}", "straight"
+        steer = self.router.steer(f, goal, destination, label)
+        if steer.waypoint is None:
+            return replace(self._wander(f), use=steer.use_now), steer.reason, f"route|{steer.target}"
+        return replace(self._head_for(f, steer.waypoint), use=steer.use_now), steer.reason, f"route|{steer.target}"
+
+    def _head_for(self, f: Facts, point: tuple[float, float]) -> Motion:
+        bearing = relative_bearing(f.pose, *point)
+        if abs(bearing) < 45.0:
+            forward = 1.0
+        elif abs(bearing) < 90.0:
+            forward = 0.5
+        else:
+            forward = 0.0
+        return Motion(forward, 0.0, bearing)
+
+    def _wander(self, f: Facts) -> Motion:
+        profile = f.range_profile
+        if not profile:
+            return Motion(1.0, 0.0, 0.0)
+        n = len(profile)
+        best = max(range(n), key=lambda i: sum(profile[max(0, i - 2) : i + 3]))
+        bearing = self.units.fov_deg / 2 - (best + 0.5) * self.units.fov_deg / n
+        return Motion(1.0 if abs(bearing) < 45 else 0.5, 0.0, bearing)
+
+    def _open_side(self, f: Facts) -> float:
+        profile = f.range_profile
+        if not profile:
+            return self._dodge_side
+        half = len(profile) // 2
+        return 1.0 if sum(profile[:half]) >= sum(profile[half:]) else -1.0
+
+
+def _side(bearing: float) -> str:
+    if abs(bearing) < 3:
+        return "ahead"
+    return f"{abs(bearing):.0f}° {'left' if bearing > 0 else 'right'}"

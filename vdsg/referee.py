@@ -1,0 +1,283 @@
+"""The Referee: the decision loop, G_Ticker-shaped — one explicit pipeline, no hidden layer.
+
+    observe → facts F(s) → atoms → spec: A(s), receipts, A_O(s) → actor proposes → spec.select
+            → actuator → record the line → parse the buttons back → spec mask → engine.step
+
+Orders typed while the game runs are parsed at once (a refusal is answered at once) and queued;
+the queue is applied only at the start of the next decision, where receipts are computed.
+Any actor sits above the same contract: it only proposes; spec.select chooses inside the domain.
+"""
+
+from __future__ import annotations
+
+import json
+import queue
+from dataclasses import dataclass, field
+from typing import Any, Callable, Protocol, Sequence
+
+from vdsg.actors.base import Actor, checked
+from vdsg.actuator import Actuator
+from vdsg.atoms_from_facts import atoms_from_facts
+from vdsg.console import Console
+from vdsg.damage import DamageLedger
+from vdsg.decision import (
+    admit,
+    choose,
+    command_to_json,
+    goal_names,
+    order_to_json,
+    replay_command,
+    scores_to_json,
+)
+from vdsg.engines.base import Engine, Observation, Outcome
+from vdsg.errors import ActorError, EngineError, RecordError
+from vdsg.facts import Facts
+from vdsg.record import RecordWriter
+from vdsg.spec import Order, Status, mask_command
+from vdsg.spec.buttons import Button
+
+
+class Situation(Protocol):
+    def report(self, obs: Observation) -> Facts: ...
+
+
+@dataclass(frozen=True)
+class IntakeEvent:
+    """What intake made of one phrase: accepted, refused or cancelled, with the orders concerned."""
+
+    verdict: str  # "accepted" | "refused" | "cancelled"
+    text: str
+    detail: str = ""
+    orders: tuple[tuple[int, str, Order], ...] = ()  # (id, clause text, order)
+
+
+class OrderDesk(Protocol):
+    """Standing orders as the referee sees them (vdsg/orders_desk.py wraps vdsg.intake)."""
+
+    def standing(self) -> tuple[tuple[int, str, Order], ...]: ...
+    def take(self, text: str) -> list[IntakeEvent]: ...
+    def precheck(self, text: str) -> IntakeEvent | None: ...
+
+
+class Sense(Protocol):
+    """A sense run once per decision; its reading goes into the record and, when it speaks, the console."""
+
+    name: str
+
+    def observe(self, obs: Observation, facts: Facts, motion: Any) -> dict | None: ...
+
+
+@dataclass
+class Hooks:
+    """Optional per-decision observers (Rerun logging, benchmarks). They never change a decision."""
+
+    on_decision: list[Callable[[Observation, Facts, dict], None]] = field(default_factory=list)
+
+
+class Referee:
+    def __init__(
+        self,
+        engine: Engine,
+        situation: Situation,
+        actor: Actor,
+        actuator: Actuator,
+        desk: OrderDesk,
+        *,
+        record: RecordWriter | None = None,
+        console: Console | None = None,
+        senses: Sequence[Sense] = (),
+        max_decisions: int | None = None,
+        header: dict | None = None,
+        hooks: Hooks | None = None,
+    ) -> None:
+        self.engine = engine
+        self.situation = situation
+        self.actor = actor
+        self.actuator = actuator
+        self.desk = desk
+        self.record = record
+        self.console = console or Console("quiet")
+        self.senses = tuple(senses)
+        self.max_decisions = max_decisions
+        self.header = header or {}
+        self.hooks = hooks or Hooks()
+        self.ledger = DamageLedger(engine.units)
+        self._inbox: "queue.Queue[tuple[str, IntakeEvent | None]]" = queue.Queue()
+        self._last_goal: str | None = None
+        self._triggers = 0
+        self._decisions = 0
+
+    # --- orders --------------------------------------------------------------------------------
+
+    def submit(self, text: str) -> IntakeEvent | None:
+        """Thread-safe: parse now (an unparseable phrase is answered at once), apply at the next decision.
+
+        Every phrase is queued, refused ones too, so the record keeps each one at the decision
+        boundary where it was taken.
+        """
+        early = self.desk.precheck(text)
+        if early is not None:
+            self.console.intake(None, early.verdict, early.text, early.detail)
+        self._inbox.put((text, early))
+        return early
+
+    def _apply_inbox(self, n: int, time_s: float) -> None:
+        while True:
+            try:
+                text, early = self._inbox.get_nowait()
+            except queue.Empty:
+                return
+            for event in [early] if early is not None else self.desk.take(text):
+                if early is None:
+                    self.console.intake(time_s, event.verdict, event.text, event.detail)
+                for _, clause, _ in event.orders:
+                    if event.verdict == "cancelled":
+                        self.console.say(time_s, f"order {cancelled_sentence(clause)}")
+                        self.console.forget_receipt(clause)
+                self._write({
+                    "type": "intake", "n": n, "verdict": event.verdict, "text": event.text,
+                    "detail": event.detail,
+                    "orders": [order_to_json(o, i, t) for i, t, o in event.orders],
+                })
+
+    # --- the loop ------------------------------------------------------------------------------
+
+    def run(self, seed: int, initial_orders: Sequence[str] = ()) -> dict:
+        """Play one episode; the summary is always written (unless the disk is full) and returned."""
+        units = self.engine.units
+        self._write_header(seed, initial_orders)
+        for text in initial_orders:
+            self.submit(text)
+        outcome, error, obs = None, None, None
+        try:
+            obs = self.engine.reset(seed)
+            self.actor.reset(seed)
+            self.actuator.reset()
+            while True:
+                if obs.terminal:
+                    outcome = obs.outcome
+                    break
+                if self.max_decisions is not None and self._decisions >= self.max_decisions:
+                    outcome = Outcome.TIMED_OUT
+                    break
+                self._apply_inbox(self._decisions, obs.tic / units.tics_per_second)
+                command = self._decide(obs)
+                obs = self.engine.step(command, units.tics_per_decision)
+                self._decisions += 1
+        except KeyboardInterrupt:
+            outcome, error = Outcome.INTERRUPTED, "interrupted by the operator"
+        except EngineError as exc:
+            outcome, error = Outcome.ENGINE_FAILED, str(exc)
+        except ActorError as exc:
+            outcome, error = Outcome.INTERRUPTED, f"actor error: {exc}"
+        return self._finish(outcome or Outcome.INTERRUPTED, obs, error)
+
+    def _decide(self, obs: Observation):
+        facts = self.situation.report(obs)
+        atoms = atoms_from_facts(facts)
+        standing = self.desk.standing()
+        orders = [o for _, _, o in standing]
+        admission = admit(atoms, orders)
+        proposal = checked(self.actor.propose(facts, admission.domain), self.actor.name)
+        goal = choose(admission, proposal.scores)
+        reason = proposal.reason_for(goal)
+        act = self.actuator.act(goal, facts, admission)
+        hit = self.ledger.observe(facts, self._last_goal)
+        readings = {}
+        for sense in self.senses:
+            reading = sense.observe(obs, facts, act.motion)
+            if reading is not None:
+                readings[sense.name] = reading
+        line = {
+            "type": "decision",
+            "n": self._decisions,
+            "tic": obs.tic,
+            "atoms": atoms.to_json(),
+            "A": goal_names(admission.admissible),
+            "orders": [order_to_json(o, i, t) for i, t, o in standing],
+            "receipts": [r.to_json() for r in admission.receipts],
+            "met": admission.met,
+            "A_O": goal_names(admission.domain),
+            "actor": self.actor.name,
+            "scores": scores_to_json(proposal.scores),
+            "goal": goal.name,
+            "reason": reason,
+            "target": act.target,
+            "route": act.detail,
+            "buttons": command_to_json(act.command),
+            "pose": {"x": round(obs.pose.x, 2), "y": round(obs.pose.y, 2), "angle_deg": round(obs.pose.angle_deg, 2)},
+            "vitals": {"health": obs.health, "armour": obs.armour},
+            "facts": facts.to_json(),
+        }
+        if hit is not None:
+            line["damage"] = hit.to_json()
+        if readings:
+            line["senses"] = readings
+        line["masked"] = command_to_json(mask_command(act.command, atoms, orders))
+        written = self._write(line)
+        command = replay_command(json.loads(written), atoms, orders)
+        if command.pressed[Button.TRIGGER]:
+            self._triggers += 1
+        self._last_goal = goal.name
+        time_s = obs.tic / self.engine.units.tics_per_second
+        self.console.decision(time_s, goal.name, reason, " ".join(x for x in (act.target, act.detail) if x),
+                              admission.receipts, key=act.key)
+        for hook in self.hooks.on_decision:
+            hook(obs, facts, line)
+        return command
+
+    # --- record --------------------------------------------------------------------------------
+
+    def _write(self, body: dict) -> bytes:
+        if self.record is not None:
+            return self.record.write(body)
+        return json.dumps(body, separators=(",", ":"), allow_nan=False).encode()
+
+    def _write_header(self, seed: int, initial_orders: Sequence[str]) -> None:
+        if self.record is None:
+            return
+        fields = {
+            "engine": self.engine.describe(),
+            "units": vars(self.engine.units),
+            "seed": seed,
+            "orders": list(initial_orders),
+            "actor": self.actor.name,
+            "stages": ["engine", type(self.situation).__name__, "atoms_from_facts", "spec.admit",
+                       f"actor:{self.actor.name}", "spec.select", type(self.actuator).__name__,
+                       "record", "spec.mask_command"] + [f"sense:{s.name}" for s in self.senses],
+            "max_decisions": self.max_decisions,
+        }
+        fields.update(self.header)
+        self.record.header(fields)
+
+    def _finish(self, outcome: Outcome, obs: Observation | None, error: str | None) -> dict:
+        units = self.engine.units
+        counters = obs.counters if obs is not None else {}
+        summary: dict[str, Any] = {
+            "type": "summary",
+            "outcome": outcome.value,
+            "decisions": self._decisions,
+            "game_time_s": round((obs.tic if obs else 0) / units.tics_per_second, 2),
+            "kills_map": counters.get("kills_map", 0.0),
+            "damage_dealt": counters.get("damage_dealt", 0.0),
+            "shots_on_target": counters.get("shots_on_target", 0.0),
+            "trigger_decisions": self._triggers,
+            "damage_taken": counters.get("damage_taken", sum(h.amount for h in self.ledger.hits)),
+            "health_end": obs.health if obs is not None else None,
+            "damage_by_source": self.ledger.by_source(),
+            "error": error,
+        }
+        if outcome is Outcome.DIED:
+            summary["death"] = self.ledger.death(self._last_goal)
+        if self.record is not None:
+            summary["record"] = str(self.record.path)
+            try:
+                self.record.write(summary)
+            except RecordError as exc:
+                summary["error"] = str(exc)
+        self.console.summary(summary)
+        return summary
+
+
+def cancelled_sentence(clause: str) -> str:
+    return f"`{clause}` {Status.CANCELLED.value}"
