@@ -8,6 +8,7 @@ is reported as a COUNTEREXAMPLE; anything else is an ENCODING ERROR, itself a fa
 
 from __future__ import annotations
 
+import json
 import time
 from dataclasses import dataclass, field
 from fractions import Fraction
@@ -112,7 +113,7 @@ class Counterexample:
         out += [f"fails: {name}" for name in (self.failed or self.solver_failed)]
         for i, a in enumerate(sc.situations, start=1):
             label = "situation" if len(sc.situations) == 1 else f"situation {i}"
-            out.append(f"{label}: {a.to_json()}")
+            out.append(f"{label}: {json.dumps(a.to_json())}")
         standing = self.standing()
         out.append("orders: " + (", ".join(f"[{i}] `{w}`" for i, w in standing) if standing else "none"))
         if sc.scores:

@@ -87,7 +87,7 @@ def test_a_counterexample_is_printed_as_a_situation_and_orders(monkeypatch, caps
     out = capsys.readouterr().out
     assert "COUNTEREXAMPLE to p1_narrow" in out
     assert "replayed through the concrete spec: reproduced" in out
-    assert "situation: {" in out and "'enemy_in_view': True" in out
+    assert "situation: {" in out and '"enemy_in_view": true' in out
     assert "orders: [" in out and "`" in out  # orders by their canonical phrase
     assert "fails: ATTACK ∈ narrow(s, O) only if every order in force permits ATTACK" in out
 

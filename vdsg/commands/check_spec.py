@@ -72,8 +72,12 @@ def write_smt2(queries: Sequence[Any], directory: Path) -> None:
 
 
 def report(results: Sequence[Any], z3_version: str) -> dict[str, Any]:
+    from vdsg.proofs.symbolic import ORDER_COUNT
+
     return {
         "z3": z3_version,
+        "symbolic_orders": ORDER_COUNT,
+        "opaque_orders": 1,
         "proved": all(r.proved for r in results),
         "seconds": round(sum(r.seconds for r in results), 4),
         "obligations": [r.to_json() for r in results],
@@ -88,7 +92,14 @@ def print_table(results: Sequence[Any], z3_version: str, out: TextIO) -> None:
         print("  ".join(cell.ljust(w) for cell, w in zip(row, widths)).rstrip(), file=out)
     proved = sum(r.proved for r in results)
     total = sum(r.seconds for r in results)
+    from vdsg.proofs.symbolic import ORDER_COUNT
+
     print(f"\n{proved} of {len(results)} obligations proved in {total:.2f} s (z3 {z3_version})", file=out)
+    print(
+        f"over every situation, {ORDER_COUNT} symbolic orders of the whole algebra plus one opaque order "
+        "(standing sets of any size: proofs/PROPOSITIONS.md)",
+        file=out,
+    )
     for r in results:
         if r.counterexample is not None:
             print(f"\n{r.status} to {r.obligation.id} ({r.obligation.proposition}: {r.obligation.statement})", file=out)
