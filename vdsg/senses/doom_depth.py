@@ -54,11 +54,12 @@ class DepthScale:
         return np.where(np.asarray(depth) >= self.saturation, np.nan, np.maximum(d, 0.0))
 
 
-# Measured with benchmarks/senses_depth.py (sprites against ViZDoom's object positions, E1M1,
-# skill 3, seeds 1–3, 1 200 decisions each, robust fit). Keyed by screen height.
+# Measured with `benchmarks/senses_depth.py` (sprites against ViZDoom's object positions; E1M1,
+# skill 3, seeds 1–3, 1 200 decisions each of the scripted walk; 9 193 pairs at 320×240 and 16 441
+# at 640×480 after trimming, median residual 0.25 steps at both). Keyed by screen height.
 MEASURED: dict[int, DepthScale] = {
-    240: DepthScale(slope=0.1339, intercept=-0.15, height=240),
-    480: DepthScale(slope=0.1350, intercept=-0.42, height=480),
+    240: DepthScale(slope=0.1362, intercept=-0.70, height=240),
+    480: DepthScale(slope=0.1362, intercept=-0.90, height=480),
 }
 
 
