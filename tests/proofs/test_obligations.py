@@ -143,3 +143,18 @@ def test_discharge_uses_the_spec_as_it_is_now(monkeypatch):
     narrow = importlib.import_module("vdsg.spec.narrow")
     monkeypatch.setattr(narrow, "fallback", lambda lg, admissible: tuple(admissible))
     assert discharge(BY_ID["p1_narrow"]).status == COUNTEREXAMPLE
+
+
+def test_propositions_md_names_every_obligation_and_only_tests_that_exist():
+    import re
+    from importlib.resources import files
+    from pathlib import Path
+
+    text = (files("vdsg.proofs") / "PROPOSITIONS.md").read_text(encoding="utf-8")
+    for ob in OBLIGATIONS:
+        assert f"[`{ob.id}`]({ob.id}.py)" in text, ob.id
+    tests_root = Path(__file__).resolve().parents[1]
+    for filename, test in set(re.findall(r"(test_\w+\.py)::(test_\w+)", text)):
+        found = list(tests_root.rglob(filename))
+        assert found, filename
+        assert any(f"def {test}(" in f.read_text(encoding="utf-8") for f in found), f"{filename}::{test}"
