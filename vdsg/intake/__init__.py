@@ -17,7 +17,7 @@ ask it (conflicts, meaning, symbolic), and only when a question needs it.
 
 from .compile import compile_clause, compile_phrase
 from .conflicts import UNIVERSE, Conflict, ConflictTable, Reason, conflict_oracle
-from .meaning import Meaning, explain
+from .meaning import Condition, Meaning, When, explain
 from .parse import Action, Clause, Phrase, parse_phrase
 from .refusals import (
     Cause,
@@ -36,6 +36,7 @@ __all__ = [
     "Action",
     "Cause",
     "Clause",
+    "Condition",
     "Conflict",
     "ConflictTable",
     "ContradictoryError",
@@ -51,6 +52,7 @@ __all__ = [
     "StandingOrder",
     "StandingOrders",
     "UnparseableError",
+    "When",
     "compile_clause",
     "compile_phrase",
     "conflict_oracle",

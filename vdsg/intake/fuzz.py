@@ -34,14 +34,21 @@ SEPARATORS = (" ", "  ", ", ", ",", "; ", " and ", "\t", "")
 # --- strategies --------------------------------------------------------------------------------
 
 
-def valid_phrases() -> st.SearchStrategy[str]:
-    """Phrases generated from orders.lark itself; the parser must read every one.
-
-    Whitespace is mostly one plain space (so failures read easily) and otherwise anything `\\s+`
-    matches, exotic Unicode spaces included.
-    """
+def _from_grammar(start: str) -> st.SearchStrategy[str]:
+    # Whitespace is mostly one plain space (so failures read easily) and otherwise anything `\s+`
+    # matches, exotic Unicode spaces included.
     spaces = st.one_of(st.just(" "), st.from_regex(re.compile(r"\s+"), fullmatch=True))
-    return from_lark(parser(), start="start", explicit={"_WS": spaces})
+    return from_lark(parser(), start=start, explicit={"_WS": spaces})
+
+
+def valid_phrases() -> st.SearchStrategy[str]:
+    """Phrases generated from orders.lark itself; the parser must read every one."""
+    return _from_grammar("start")
+
+
+def valid_clauses() -> st.SearchStrategy[str]:
+    """Single clauses generated from orders.lark (its `clause` rule)."""
+    return _from_grammar("clause")
 
 
 def _terminal_words() -> st.SearchStrategy[str]:
@@ -221,5 +228,6 @@ __all__ = [
     "run_fuzz",
     "sessions",
     "token_salad",
+    "valid_clauses",
     "valid_phrases",
 ]
