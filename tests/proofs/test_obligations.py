@@ -158,3 +158,16 @@ def test_propositions_md_names_every_obligation_and_only_tests_that_exist():
         found = list(tests_root.rglob(filename))
         assert found, filename
         assert any(f"def {test}(" in f.read_text(encoding="utf-8") for f in found), f"{filename}::{test}"
+
+
+def test_an_undecided_obligation_fails(monkeypatch, capsys):
+    class Undecided:
+        def add(self, *terms):
+            pass
+
+        def check(self):
+            return z3.unknown
+
+    monkeypatch.setattr(discharge_mod, "make_solver", lambda timeout_s: Undecided())
+    assert main(["check-spec", "--only", "p3_receipt_iff"]) == 1
+    assert "UNKNOWN: z3 could not decide p3_receipt_iff" in capsys.readouterr().out
