@@ -1,7 +1,8 @@
 """`vdsg fuzz-orders --examples N`: the phrase fuzzing of tests/grammar/, run from the command line.
 
 Prints how many phrases were accepted, refused (by cause) and found contradictory (on their own or
-against the standing orders), and how many crashed; exit 1 when anything crashed. Needs Hypothesis (a test extra: `pip install 'vdsg[test]'`).
+against the standing orders), and how many crashed; exit 1 when anything crashed. Needs Hypothesis
+(a test extra: `pip install 'vdsg[test]'`).
 """
 
 from __future__ import annotations

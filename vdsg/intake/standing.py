@@ -168,7 +168,8 @@ def _decide(entries: tuple[StandingOrder, ...], next_id: int, phrase: Phrase, or
     given_orders = {o for _, o in given}
     both = [c.text for c, o in given + withdrawn if o in given_orders & {w for _, w in withdrawn}]
     if both:
-        return refuse(ContradictoryError(phrase.text, (NamedConflict(tuple(both), "a phrase cannot both give and cancel an order"),)))
+        both_ways = NamedConflict(tuple(both), "a phrase cannot both give and cancel an order")
+        return refuse(ContradictoryError(phrase.text, (both_ways,)))
     standing_orders = {e.order for e in entries}
     missing = tuple(dict.fromkeys(c.order_text for c, o in withdrawn if o not in standing_orders))
     if missing:
