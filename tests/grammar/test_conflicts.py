@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import ast
+
 import pytest
 import z3
 from hypothesis import given, settings
@@ -10,6 +12,7 @@ from vdsg.intake import conflict_table as shipped
 from vdsg.intake.conflicts import (
     UNIVERSE,
     ConflictTable,
+    _without_docstrings,
     Z3Judge,
     conflict_oracle,
     decode,
@@ -37,6 +40,15 @@ def test_shipped_table_was_computed_from_this_spec():
         "spec/ changed since vdsg/intake/conflict_table.py was generated: "
         "run `python -m vdsg.intake.build_table --write`"
     )
+
+
+def test_fingerprint_sees_code_not_docstrings():
+    def dump(source: str) -> str:
+        return ast.dump(_without_docstrings(ast.parse(source)))
+
+    base = dump('"""Module."""\ndef f(x):\n    """Doc."""\n    return x  # note\n')
+    assert base == dump('"""Other words."""\ndef f(x):\n    """New doc."""\n    return x\n')
+    assert base != dump('def f(x):\n    return not x\n')
 
 
 def test_can_be_met_is_monotone(judge):

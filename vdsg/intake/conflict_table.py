@@ -5,7 +5,7 @@ conflicts.spec_fingerprint() of the spec it was computed from; a mismatch makes 
 recompute the table at first use, and tests/grammar/test_conflicts.py fail.
 """
 
-FINGERPRINT = "b2f545a5ad18825a67680e835b411f9cc1d657f4d8292ed5d09abcbbda22231a"
+FINGERPRINT = "f67c148f3cc9288ba9155d2b5995708155923529faa42decae96a162492faf31"
 
 # (reason, clauses): Reason names which part of spec.consistency.can_be_met the set fails.
 MINIMAL_CONFLICTS: tuple[tuple[str, tuple[str, ...]], ...] = (

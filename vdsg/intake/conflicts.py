@@ -18,6 +18,7 @@ Regenerate the shipped table after a spec change with `python -m vdsg.intake.bui
 
 from __future__ import annotations
 
+import ast
 import hashlib
 import warnings
 from dataclasses import dataclass
@@ -253,16 +254,31 @@ class ConflictTable:
 
 
 def spec_fingerprint() -> str:
-    """SHA-256 over the spec's sources and the clause universe: what the table was computed from."""
+    """SHA-256 over the spec's code and the clause universe: what the table was computed from.
+
+    The code is each spec module's syntax tree without docstrings, so editing a comment or a
+    docstring in spec/ does not make the table stale; any change to what the code does does.
+    """
     digest = hashlib.sha256()
     spec_files = sorted(
         (f for f in resources.files("vdsg.spec").iterdir() if f.name.endswith(".py")), key=lambda f: f.name
     )
     for source in spec_files:
-        digest.update(source.name.encode() + b"\0" + source.read_bytes() + b"\0")
+        tree = _without_docstrings(ast.parse(source.read_text(encoding="utf-8")))
+        digest.update(source.name.encode() + b"\0" + ast.dump(tree).encode() + b"\0")
     for order in UNIVERSE:
         digest.update(describe(order).encode() + b"\0")
     return digest.hexdigest()
+
+
+def _without_docstrings(tree: ast.Module) -> ast.Module:
+    for node in ast.walk(tree):
+        body = getattr(node, "body", None)
+        if isinstance(body, list) and body and isinstance(body[0], ast.Expr):
+            value = body[0].value
+            if isinstance(value, ast.Constant) and isinstance(value.value, str):
+                node.body = body[1:] or [ast.Pass()]  # type: ignore[attr-defined]
+    return tree
 
 
 def compute_oracle(judge: Z3Judge | None = None) -> ConflictOracle:
