@@ -2,7 +2,9 @@
 
 `BOOL` evaluates on Python booleans and numbers inside the runtime; `Z3` builds solver terms inside
 proofs/. Spec code never branches on a value it was given (it could be symbolic): it calls `lg.ite`,
-and it compares with `==`, `<` and `>`, which mean the same thing on Python numbers and on Z3 terms.
+and it compares with `==`, `<` and `>`, which mean the same thing on Python integers and on Z3
+terms. Scores are compared only with `>` (never `==`): on floating point, Z3's `=` holds for
+NaN = NaN where Python's `==` does not.
 """
 
 from __future__ import annotations
