@@ -70,13 +70,17 @@ class Steer:
     waypoint: tuple[float, float] | None
     reason: str
     use_now: bool = False
-    target: str = ""
+    target: str = ""  # a stable identity of the route's target, for the console
+    wait: bool = False  # hold still (riding a lift, or one is on its way)
 
 
 class Router(Protocol):
-    """The navigator as the actuator sees it (vdsg/navigator adapts to this)."""
+    """The navigator as the actuator sees it (vdsg/lanes/ adapts each engine's navigator to this).
 
-    def steer(self, facts: Facts, goal: Goal, destination: tuple[float, float] | None, label: str) -> Steer: ...
+    `pickup` is the pickup HEAL or RESUPPLY goes for; None lets the route choose (EXPLORE).
+    """
+
+    def steer(self, facts: Facts, goal: Goal, pickup: Pickup | None) -> Steer: ...
 
 
 class Escape(Protocol):
@@ -201,25 +205,28 @@ class Actuator:
         if p is None:
             return self._explore(f)
         label = f"the {p.name} #{p.id}"
-        motion, detail, key = self._go(f, goal, (p.x, p.y), label)
+        motion, detail, key = self._go(f, goal, p)
         return motion, f"{label} {self.units.metres(p.distance):.1f} m {_side(p.bearing_deg)}", detail, f"pickup {p.id}"
 
     def _explore(self, f: Facts) -> tuple[Motion, str, str, str]:
-        motion, detail, key = self._go(f, Goal.EXPLORE, None, "")
+        motion, detail, key = self._go(f, Goal.EXPLORE, None)
         return motion, "", detail, key
 
     # --- movement primitives -------------------------------------------------------------------
 
-    def _go(self, f: Facts, goal: Goal, destination: tuple[float, float] | None, label: str) -> tuple[Motion, str, str]:
-        """Movement toward a destination (or the route's own target), its sentence, and its key."""
+    def _go(self, f: Facts, goal: Goal, pickup: Pickup | None) -> tuple[Motion, str, str]:
+        """Movement toward a pickup (or the route's own target), its sentence, and its key."""
         if self.router is None:
-            if destination is None:
+            if pickup is None:
                 return self._wander(f), "no route: heading for the deepest open space", "wander"
-            return self._head_for(f, destination), f"straight for {label}", "straight"
-        steer = self.router.steer(f, goal, destination, label)
+            return self._head_for(f, (pickup.x, pickup.y)), f"straight for the {pickup.name}", "straight"
+        steer = self.router.steer(f, goal, pickup)
+        key = f"route|{steer.target}"
+        if steer.wait:
+            return Motion(use=steer.use_now), steer.reason, key
         if steer.waypoint is None:
-            return replace(self._wander(f), use=steer.use_now), steer.reason, f"route|{steer.target}"
-        return replace(self._head_for(f, steer.waypoint), use=steer.use_now), steer.reason, f"route|{steer.target}"
+            return replace(self._wander(f), use=steer.use_now), steer.reason, key
+        return replace(self._head_for(f, steer.waypoint), use=steer.use_now), steer.reason, key
 
     def _head_for(self, f: Facts, point: tuple[float, float]) -> Motion:
         bearing = relative_bearing(f.pose, *point)

@@ -92,10 +92,10 @@ class DoomSituation:
     _last_damage_taken: float = 0.0
     _keys_held: set[str] = field(default_factory=set)
     _keys_seen: dict[int, tuple[str, float, float]] = field(default_factory=dict)
-    _reachable: Callable[[float, float], bool] | None = None
+    _reachable: Callable[[int], bool] | None = None
 
-    def set_reachability(self, reachable: Callable[[float, float], bool] | None) -> None:
-        """The navigator's answer to "can the pilot get there?" (None: assume it can)."""
+    def set_reachability(self, reachable: Callable[[int], bool] | None) -> None:
+        """The navigator's answer to "is this pickup (by id) still within reach?" (None: assume so)."""
         self._reachable = reachable
 
     def report(self, obs: Observation) -> Facts:
@@ -148,7 +148,7 @@ class DoomSituation:
     # --- what is worth fetching ----------------------------------------------------------------
 
     def _reach(self, p: Pickup) -> bool:
-        return self._reachable is None or self._reachable(p.x, p.y)
+        return self._reachable is None or self._reachable(p.id)
 
     def _wanted_weapons(self, pickups: list[Pickup], carried: set[Weapon]) -> tuple[int, ...]:
         """Guns that shoot (slot three and up), not carried, within reach; nearest first."""
@@ -160,7 +160,7 @@ class DoomSituation:
         )
 
     def _resupply(self, pickups: list[Pickup], v: dict[str, float], carried: set[Weapon]) -> tuple[int, ...]:
-        """Ammunition for a carried gun whose pool is not full, within reach; then wanted guns."""
+        """Wanted guns first (nearest first), then ammunition for a carried gun whose pool is not full."""
         out = []
         for p in pickups:
             if p.kind is not PickupKind.AMMO or not self._reach(p):
@@ -168,7 +168,7 @@ class DoomSituation:
             pools = {AMMO_VARIABLE[w] for w in p.feeds if w in carried}
             if any(v[pool] < AMMO_CAPACITY[pool] for pool in pools):
                 out.append(p.id)
-        return tuple(out) + self._wanted_weapons(pickups, carried)
+        return self._wanted_weapons(pickups, carried) + tuple(out)
 
     def _track_keys(self, pickups: list[Pickup], pose: Pose) -> None:
         """A key that was on the radar and vanished while the pilot stood on it is held."""

@@ -1,0 +1,86 @@
+"""`vdsg play`: one episode at the wheel of DOOM or Wolfenstein 3D, with orders, a console and a record."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import threading
+from pathlib import Path
+
+from vdsg.console import Console
+from vdsg.engines.base import Outcome
+from vdsg.record import default_path
+from vdsg.session import ACTORS, ENGINES, RunConfig, build_run
+
+NAME = "play"
+HELP = "play one episode with standing orders; speak in sentences; write an auditable record"
+
+EXIT_CODES = {
+    Outcome.EXIT_REACHED.value: 0,
+    Outcome.DIED.value: 0,
+    Outcome.TIMED_OUT.value: 0,
+    Outcome.INTERRUPTED.value: 130,
+    Outcome.ENGINE_FAILED.value: 3,
+}
+
+
+def add_engine_arguments(parser: argparse.ArgumentParser) -> None:
+    """The engine options `play` and `bench` share."""
+    parser.add_argument("--engine", choices=ENGINES, default="doom")
+    parser.add_argument("--iwad", metavar="PATH", help="your own DOOM1.WAD / DOOM.WAD / DOOM2.WAD (default: Freedoom's freedoom1.wad shipped with vizdoom)")
+    parser.add_argument("--wad", metavar="PATH", action="append", default=[], help="a PWAD to add (repeatable)")
+    parser.add_argument("--map", help="DOOM: E1M1 (default) or MAP01; Wolfenstein: 1 (default), 2, ...")
+    parser.add_argument("--skill", type=int, help="DOOM 1..5 (default 3); Wolfenstein 0..3 (default 2)")
+    parser.add_argument("--resolution", default="320x240", help="DOOM: 320x240 (default) or 640x480")
+    parser.add_argument("--data", metavar="DIR", help="Wolfenstein: a folder with your own MAPHEAD/GAMEMAPS/VSWAP")
+    parser.add_argument("--actor", choices=ACTORS, default="rules", help="who proposes goals (default: the rule policy)")
+    parser.add_argument("--order", action="append", default=[], metavar="TEXT", help="a standing order, e.g. 'hold fire' (repeatable)")
+    parser.add_argument("--timeout", type=float, default=180.0, metavar="SECONDS", help="game-time limit (default 180)")
+    parser.add_argument("--no-eye", action="store_true", help="do not run the eye (the engine's own state still decides)")
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    add_engine_arguments(parser)
+    parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--interactive", action="store_true", help="read orders from standard input while playing")
+    parser.add_argument("--record", metavar="PATH", help="where to write the record (default runs/<timestamp>/record.jsonl)")
+    parser.add_argument("--rerun", metavar="PATH", help="also save a Rerun recording (.rrd) of frames, map, route and receipts")
+    parser.add_argument("--visible", action="store_true", help="show the engine's window (needs a display)")
+    mode = parser.add_mutually_exclusive_group()
+    mode.add_argument("--quiet", action="store_true", help="print only the summary")
+    mode.add_argument("--json", action="store_true", help="print events as JSON lines")
+
+
+def config_from(args: argparse.Namespace, seed: int | None = None) -> RunConfig:
+    return RunConfig(
+        engine=args.engine, iwad=args.iwad, pwads=tuple(args.wad), map=args.map, skill=args.skill,
+        resolution=args.resolution, seed=args.seed if seed is None else seed, timeout_s=args.timeout,
+        actor=args.actor, orders=tuple(args.order), data_dir=args.data, visible=getattr(args, "visible", False),
+        eye=not args.no_eye,
+    )
+
+
+def run(args: argparse.Namespace) -> int:
+    console = Console("json" if args.json else "quiet" if args.quiet else "text")
+    record_path = Path(args.record) if args.record else default_path()
+    built = build_run(config_from(args), record_path=record_path, console=console)
+    if args.rerun:
+        from vdsg.viewer import attach_rerun
+
+        attach_rerun(built, Path(args.rerun))
+    if args.interactive:
+        _read_orders_from_stdin(built.referee)
+    summary = built.play()
+    return EXIT_CODES.get(summary["outcome"], 1)
+
+
+def _read_orders_from_stdin(referee) -> None:
+    """A daemon thread: each line typed is submitted; it takes effect at the next decision."""
+
+    def pump() -> None:
+        for line in sys.stdin:
+            text = line.strip()
+            if text:
+                referee.submit(text)
+
+    threading.Thread(target=pump, name="orders-from-stdin", daemon=True).start()

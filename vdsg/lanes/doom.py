@@ -1,0 +1,95 @@
+"""The DOOM lane: ViZDoom's observations, the WAD's own geometry, and the senses the runtime owns."""
+
+from __future__ import annotations
+
+import math
+
+from vdsg.actuator import Steer
+from vdsg.engines.base import Observation, Pose
+from vdsg.facts import Facts, Pickup
+from vdsg.lanes import Lane
+from vdsg.navigator import pickups as nav_pickups
+from vdsg.navigator.grid import key_mask
+from vdsg.navigator.navigator import Navigator
+from vdsg.situation.doom import DoomSituation
+from vdsg.spec import Goal
+
+
+class NavRouter:
+    """The navigator as the actuator's Router: one plan per decision, for the goal in hand."""
+
+    def __init__(self, nav: Navigator) -> None:
+        self.nav = nav
+        self.last_plan = None
+
+    def steer(self, facts: Facts, goal: Goal, pickup: Pickup | None) -> Steer:
+        wanted = []
+        if pickup is not None:
+            wanted = [nav_pickups.Pickup(pickup.id, pickup.x, pickup.y, pickup.name)]
+        plan = self.nav.plan(facts.pose.x, facts.pose.y, facts.pose.angle_deg, wanted=wanted, now_tic=facts.tic)
+        self.last_plan = plan
+        reason = plan.reason if not plan.notes else f"{plan.reason} ({'; '.join(plan.notes)})"
+        return Steer(plan.waypoint, reason, plan.use_now, f"{plan.target_kind}:{plan.target_id}", plan.wait)
+
+
+class DoomLaneSituation:
+    """The DOOM situation report, after telling the navigator what changed (heights, keys)."""
+
+    def __init__(self, report: DoomSituation, nav: Navigator | None) -> None:
+        self.inner = report
+        self.nav = nav
+        self._keys: frozenset[str] = frozenset()
+
+    def report(self, obs: Observation) -> Facts:
+        if self.nav is not None and obs.detail is not None and self.nav.wants_heights:
+            self.nav.update_heights(obs.detail.sector_heights)
+        facts = self.inner.report(obs)
+        if self.nav is not None:
+            for colour in facts.keys_held - self._keys:
+                self.nav.key_taken(colour)
+            self._keys = facts.keys_held
+        return facts
+
+
+class GridGround:
+    """`ground_behind` from the navigator's grid: open cells all the way straight behind the pilot."""
+
+    def __init__(self, nav: Navigator) -> None:
+        self.nav = nav
+
+    def free_behind(self, pose: Pose, distance: float) -> bool:
+        grid = self.nav.grid
+        open_cells = grid.open_cells(key_mask(self.nav.keys_held))
+        back = math.radians(pose.angle_deg + 180.0)
+        steps = max(1, int(math.ceil(distance / (grid.cell / 2))))
+        for i in range(1, steps + 1):
+            d = distance * i / steps
+            cell = grid.cell_of(pose.x + d * math.cos(back), pose.y + d * math.sin(back))
+            if cell is None or not open_cells[grid.flat(cell)]:
+                return False
+        return True
+
+
+def navigator_header(nav: Navigator) -> dict:
+    check = nav.exit_check
+    return {
+        "grid_cells": [int(nav.grid.nx), int(nav.grid.ny)],
+        "cell": nav.grid.cell,
+        "exits": list(check.exits),
+        "keys_on_map": list(check.keys_on_map),
+        "exit_reachable_without_keys": check.reachable_without_keys,
+        "exit_reachable_with_map_keys": check.reachable_with_map_keys,
+    }
+
+
+def doom_lane(cfg, engine) -> Lane:
+    nav = None
+    if cfg.navigate:
+        nav = Navigator.from_wad(str(engine.iwad), engine.map_name, [str(p) for p in engine.pwads], engine.skill)
+    report = DoomSituation(engine.units, ground=GridGround(nav) if nav is not None else None)
+    if nav is not None:
+        report.set_reachability(lambda pickup_id: pickup_id not in nav.memory.given_up)
+    situation = DoomLaneSituation(report, nav)
+    header = {"navigator": None if nav is None else navigator_header(nav)}
+    return Lane(situation=situation, router=NavRouter(nav) if nav else None, header=header,
+                extras={"navigator": nav})

@@ -1,0 +1,112 @@
+"""Assemble one run — engine, situation report, navigator, senses, actor, actuator, referee — from a config.
+
+`vdsg play`, `vdsg bench` and the examples all build their runs here, so a run is configured in
+one place and everything configured goes into the record's header.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any, Sequence
+
+from vdsg.actors.baseline import RandomActor
+from vdsg.actors.rules import RuleActor
+from vdsg.actuator import Actuator
+from vdsg.console import Console
+from vdsg.engines.base import Engine
+from vdsg.errors import EngineError
+from vdsg.orders_desk import Desk
+from vdsg.record import RecordWriter
+from vdsg.referee import Referee
+
+ENGINES = ("doom", "wolf")
+ACTORS = ("rules", "random")
+
+
+@dataclass
+class RunConfig:
+    engine: str = "doom"
+    iwad: str | None = None
+    pwads: Sequence[str] = ()
+    map: str | None = None  # E1M1 for DOOM, 1 for Wolfenstein
+    skill: int | None = None
+    resolution: str = "320x240"
+    seed: int = 1
+    timeout_s: float = 180.0  # game time
+    actor: str = "rules"
+    orders: Sequence[str] = ()
+    data_dir: str | None = None  # Wolfenstein: a folder with the user's own game data
+    visible: bool = False
+    navigate: bool = True
+    eye: bool = True
+
+    def to_json(self) -> dict[str, Any]:
+        return {k: (list(v) if isinstance(v, tuple) else v) for k, v in asdict(self).items()}
+
+
+@dataclass
+class Run:
+    """A built run: call `play()` once; it closes the engine and the record whatever happens."""
+
+    config: RunConfig
+    engine: Engine
+    referee: Referee
+    record: RecordWriter | None
+    extras: dict[str, Any] = field(default_factory=dict)
+
+    def play(self) -> dict:
+        try:
+            return self.referee.run(self.config.seed, list(self.config.orders))
+        finally:
+            self.engine.close()
+            if self.record is not None:
+                self.record.close()
+
+
+def build_engine(cfg: RunConfig) -> Engine:
+    if cfg.engine == "doom":
+        from vdsg.engines.vizdoom import DEFAULT_MAP, DEFAULT_SKILL, VizDoomEngine
+
+        return VizDoomEngine(
+            iwad=cfg.iwad, pwads=cfg.pwads, map_name=cfg.map or DEFAULT_MAP,
+            skill=DEFAULT_SKILL if cfg.skill is None else cfg.skill, resolution=cfg.resolution,
+            timeout_s=cfg.timeout_s, visible=cfg.visible,
+        )
+    if cfg.engine == "wolf":
+        from vdsg.lanes.wolf import build_wolf_engine
+
+        return build_wolf_engine(cfg)
+    raise EngineError(f"engine `{cfg.engine}` is not one of {', '.join(ENGINES)}")
+
+
+def build_actor(cfg: RunConfig, engine: Engine):
+    if cfg.actor == "rules":
+        return RuleActor(engine.units)
+    if cfg.actor == "random":
+        return RandomActor()
+    raise EngineError(f"actor `{cfg.actor}` is not one of {', '.join(ACTORS)}")
+
+
+def build_run(cfg: RunConfig, *, record_path: Path | None, console: Console) -> Run:
+    """Everything for one episode. The engine is closed again if anything after it fails."""
+    engine = build_engine(cfg)
+    try:
+        if cfg.engine == "doom":
+            from vdsg.lanes.doom import doom_lane
+
+            lane = doom_lane(cfg, engine)
+        else:
+            from vdsg.lanes.wolf import wolf_lane
+
+            lane = wolf_lane(cfg, engine)
+        record = RecordWriter(record_path) if record_path is not None else None
+    except BaseException:
+        engine.close()
+        raise
+    referee = Referee(
+        engine, lane.situation, build_actor(cfg, engine), Actuator(engine.units, lane.router, lane.escape), Desk(),
+        record=record, console=console, senses=lane.senses, header={"config": cfg.to_json(), **lane.header},
+        hooks=lane.hooks,
+    )
+    return Run(cfg, engine, referee, record, lane.extras)
