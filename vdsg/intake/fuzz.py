@@ -93,8 +93,9 @@ def any_phrase() -> st.SearchStrategy[str]:
 
 
 def sessions() -> st.SearchStrategy[list[str]]:
-    """One to three phrases taken in a row, so exclusions and cancellations happen too."""
-    return st.lists(any_phrase(), min_size=1, max_size=3)
+    """One to four phrases taken in a row; single clauses are frequent so that later phrases are
+    often excluded by, repeat or cancel earlier ones."""
+    return st.lists(st.one_of(valid_clauses(), any_phrase()), min_size=1, max_size=4)
 
 
 def atoms_strategy() -> st.SearchStrategy[Atoms]:
