@@ -1,0 +1,181 @@
+"""Routes on the grid: cached cost fields to targets, the nearest unvisited cell, and the target
+priority (a wanted pickup, the exit, a key the exit needs, the nearest unvisited cell, coverage).
+
+A route is a backward cost field from the target's cells, searched only as far as the pilot's
+cell plus a margin; it is reused while the grid version and the held keys are unchanged and the
+pilot stays inside the part already searched, so a decision usually costs a walk down the field.
+"""
+
+from __future__ import annotations
+
+from collections import OrderedDict
+from dataclasses import dataclass, field
+from itertools import combinations
+from typing import Callable, Hashable, Sequence
+
+import numpy as np
+
+
+from vdsg.navigator.grid import STRAIGHT_COST, Grid
+from vdsg.navigator.wavefront import INF, Field, backward_field, forward_field, path_from, path_to
+
+ROUTE_MARGIN = 96  # cost units searched beyond the pilot's cell (48 straight cells)
+CACHE_SIZE = 24
+
+
+@dataclass(frozen=True)
+class Target:
+    """Where a route goes. `key` names it for the cache; `cells` are flat goal cells."""
+
+    kind: str  # "pickup", "exit", "key", "unvisited", "coverage"
+    key: Hashable
+    cells: np.ndarray
+    label: str  # words for the console: "the exit switch", "the blue key", "the Shotgun"
+    point: tuple[float, float]  # the thing itself (item, line middle, cell centre)
+    aim: tuple[float, float] | None = None  # on arrival, look here (a switch's middle)
+    payload: object = None  # the Pickup or Key this target is for
+
+
+@dataclass
+class Route:
+    """A cost field toward a target: backward (answers any start it reached) or forward (answers
+    only its own source, the pilot's cell when it was searched)."""
+
+    target: Target
+    field: Field
+    version: int
+    keys: int
+    complete: bool  # the search exhausted the grid: it answers every start
+    goal_cell: int | None = None  # forward routes: the goal cell the search stopped at
+    source: int | None = None  # forward routes: the start cell
+
+    def reaches(self, start: int) -> bool:
+        if self.field.backward:
+            return self.field.reached(start)
+        return start == self.source
+
+    def cost(self, start: int) -> int:
+        """Cost units from `start` to the target."""
+        if self.field.backward:
+            return int(self.field.dist[start])
+        return int(self.field.dist[self.goal_cell])
+
+    def cells_ahead(self, start: int, offsets: np.ndarray, max_cells: int) -> list[int]:
+        """The route's cells from `start` toward the target (at most `max_cells`)."""
+        if self.field.backward:
+            return path_from(self.field, start, offsets, max_cells)
+        return path_to(self.field, self.goal_cell, offsets)[:max_cells]
+
+
+@dataclass
+class Router:
+    """The cache of routes over one grid."""
+
+    grid: Grid
+    margin: int = ROUTE_MARGIN
+    _cache: "OrderedDict[tuple, Route]" = field(default_factory=OrderedDict)
+    searches: int = 0  # how many wavefronts were run (for the benchmark and the tests)
+    last_reached: int = 0  # cells reached by the last `nearest` search that found nothing
+
+    def forget(self) -> None:
+        self._cache.clear()
+
+    def route(self, target: Target, start: int, keys: int) -> Route | None:
+        """A route from `start` to `target` with the held `keys`, or None when there is none."""
+        cache_key = (target.key, keys)
+        cached = self._cache.get(cache_key)
+        if cached is not None and cached.version == self.grid.version:
+            self._cache.move_to_end(cache_key)
+            if cached.reaches(start):
+                return cached
+            if cached.complete:
+                return None
+        if target.cells.size == 0:
+            return None
+        edges = self.grid.passable_edges(keys)
+        self.searches += 1
+        result = backward_field(edges, self.grid.offsets, target.cells,
+                                self.grid.edge_cost.reshape(8, -1), until=start, margin=self.margin)
+        route = Route(target, result, self.grid.version, keys, complete=not result.reached(start))
+        self._cache[cache_key] = route
+        while len(self._cache) > CACHE_SIZE:
+            self._cache.popitem(last=False)
+        return route if route.reaches(start) else None
+
+    def nearest(self, start: int, goal: np.ndarray, keys: int) -> tuple[int, int, Field] | None:
+        """The goal cell (flat bool mask) cheapest to reach from `start`, its cost and the forward
+        field that found it; None when no goal cell is reachable."""
+        edges = self.grid.passable_edges(keys)
+        self.searches += 1
+        result = forward_field(edges, self.grid.offsets, start, self.grid.edge_cost.reshape(8, -1),
+                               goal=goal)
+        if result.stopped_at is None:
+            self.last_reached = int((result.dist < INF).sum())
+            return None
+        return result.stopped_at, int(result.dist[result.stopped_at]), result
+
+    def forward_route(self, target: Target, start: int, found: Field, keys: int) -> Route:
+        """A route along the forward field `found` from `start` to the target's first cell."""
+        return Route(target, found, self.grid.version, keys, complete=False,
+                     goal_cell=int(target.cells[0]), source=start)
+
+    def path(self, route: Route, start: int, max_cells: int) -> list[int]:
+        return route.cells_ahead(start, self.grid.offsets, max_cells)
+
+
+def cost_to_length(cost: int, cell: float) -> float:
+    """A field cost in map units (a straight step of one cell costs STRAIGHT_COST)."""
+    return cost * cell / STRAIGHT_COST
+
+
+@dataclass(frozen=True)
+class Choice:
+    """The chosen target and its route."""
+
+    target: Target
+    route: Route
+
+
+def keys_the_exit_needs(router: Router, start: int, held: int, exits: Sequence[Target],
+                        available: dict[str, int]) -> list[str]:
+    """The fewest not-held key colours with which some exit becomes reachable (empty: none helps).
+
+    `available` maps each colour that can still be fetched to its lock bit.
+    """
+    colours = sorted(c for c, bit in available.items() if not held & bit)
+    for size in range(1, len(colours) + 1):
+        for subset in combinations(colours, size):
+            keys = held
+            for colour in subset:
+                keys |= available[colour]
+            if any(router.route(target, start, keys) is not None for target in exits):
+                return list(subset)
+    return []
+
+
+def choose(router: Router, start: int, keys: int, pickups: Sequence[Target],
+           exits: Sequence[Target], needed_keys: Sequence[Target],
+           explore: Callable[[], Choice | None]) -> tuple[Choice | None, list[Target]]:
+    """The target priority: the first routable wanted pickup (in the runtime's nearest-first
+    order), else an exit, else the nearest routable key the exit needs, else `explore()`.
+
+    Returns the choice (None: nowhere to go) and the pickups found unroutable on the way.
+    """
+    unroutable: list[Target] = []
+    for target in pickups:
+        route = router.route(target, start, keys)
+        if route is not None:
+            return Choice(target, route), unroutable
+        unroutable.append(target)
+    for target in exits:
+        route = router.route(target, start, keys)
+        if route is not None:
+            return Choice(target, route), unroutable
+    best: Choice | None = None
+    for target in needed_keys:
+        route = router.route(target, start, keys)
+        if route is not None and (best is None or route.cost(start) < best.route.cost(start)):
+            best = Choice(target, route)
+    if best is not None:
+        return best, unroutable
+    return explore(), unroutable
