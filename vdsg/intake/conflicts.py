@@ -10,7 +10,7 @@ while each of its proper subsets can). Because can_be_met is monotone (more orde
 situation easier to meet; `Z3Judge.is_monotone` proves it before any table is trusted), a clause
 set is contradictory exactly when it contains one of them, and the ones it contains are exactly
 the clauses that conflict. The table is shipped precomputed (conflict_table.py, stamped with a
-fingerprint of the spec sources) so intake answers in microseconds; if the spec changed since, the
+fingerprint of the spec's code) so intake answers with a subset test, in microseconds; if the spec changed since, the
 table is recomputed with Z3 at first use. Z3 is never on the per-decision path.
 
 Regenerate the shipped table after a spec change with `python -m vdsg.intake.build_table --write`.

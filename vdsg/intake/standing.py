@@ -98,11 +98,17 @@ class IntakeResult:
 
 
 class StandingOrders:
-    """The operator's standing orders. Intake decides in microseconds (a table lookup, no Z3)."""
+    """The operator's standing orders; intake takes a fraction of a millisecond (no Z3 runs).
+
+    For DESIGN's "orders apply at a decision boundary": call `preview(text)` when the text is typed
+    (the refusal, if any, is answered at once) and `intake(text)` at the start of the next decision;
+    the outcome is the same unless another phrase was taken in between.
+    """
 
     def __init__(self, oracle: ConflictOracle | None = None) -> None:
         self._oracle = oracle
         self._entries: tuple[StandingOrder, ...] = ()
+        self._orders: tuple[Order, ...] = ()
         self._next_id = 1
 
     @property
@@ -111,8 +117,8 @@ class StandingOrders:
 
     @property
     def orders(self) -> tuple[Order, ...]:
-        """The spec orders the runtime conjoins at each decision, in id order."""
-        return tuple(e.order for e in self._entries)
+        """The spec orders the runtime conjoins at each decision, in id order (kept, not rebuilt)."""
+        return self._orders
 
     def __len__(self) -> int:
         return len(self._entries)
@@ -150,6 +156,7 @@ class StandingOrders:
     def _apply(self, result: IntakeResult) -> IntakeResult:
         if result.ok:
             self._entries = result.standing
+            self._orders = result.orders
             self._next_id = max([self._next_id - 1, *(e.id for e in result.standing)]) + 1
         return result
 
