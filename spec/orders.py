@@ -197,7 +197,7 @@ def precondition_words(order: Order) -> str:
     kind = Kind(order.kind)
     if kind == Kind.USE_ONLY:
         return f"the {weapon_name(order.weapon)} carried"
-    if kind == Kind.ONLY_GOAL:
+    if kind == Kind.ONLY_GOAL and RULES[Goal(order.goal)].atom is not None:
         return f"{Goal(order.goal).name} applicable ({RULES[Goal(order.goal)].needs})"
     return "always"
 

@@ -5,7 +5,7 @@ conflicts.spec_fingerprint() of the spec it was computed from; a mismatch makes 
 recompute the table at first use, and tests/grammar/test_conflicts.py fail.
 """
 
-FINGERPRINT = "f67c148f3cc9288ba9155d2b5995708155923529faa42decae96a162492faf31"
+FINGERPRINT = "e99a922c9308bcfc19bffd42caed6bd862a1fb6504df001caf4915b7ef97bad1"
 
 # (reason, clauses): Reason names which part of spec.consistency.can_be_met the set fails.
 MINIMAL_CONFLICTS: tuple[tuple[str, tuple[str, ...]], ...] = (
