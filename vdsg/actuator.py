@@ -15,7 +15,7 @@ from typing import Protocol
 
 from vdsg.decision import Admission
 from vdsg.engines.base import Units
-from vdsg.facts import Arm, Enemy, Facts, Pickup, PickupKind, relative_bearing
+from vdsg.facts import Arm, Enemy, Facts, Pickup, best_health, relative_bearing
 from vdsg.spec import BUTTONS, Button, Goal, SLOT_OF, select_button
 from vdsg.spec.mask import ButtonVector
 
@@ -132,8 +132,7 @@ class Actuator:
         if goal is Goal.SEARCH:
             return self._search(f)
         if goal is Goal.HEAL:
-            health = [p for p in f.pickups if p.kind is PickupKind.HEALTH and p.in_view]
-            return self._fetch(f, goal, health[0] if health else None)
+            return self._fetch(f, goal, best_health(f, self.units.units_per_metre))
         if goal is Goal.RESUPPLY:
             return self._fetch(f, goal, next((f.pickup(i) for i in f.resupply_ids if f.pickup(i)), None))
         return self._explore(f)

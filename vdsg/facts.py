@@ -53,6 +53,7 @@ class Pickup:
     weapon: Weapon | None = None  # for WEAPON pickups
     key: str | None = None  # colour, for KEY pickups
     feeds: tuple[Weapon, ...] = ()  # for AMMO pickups: the weapons this ammunition feeds
+    amount: float = 0.0  # what it gives: health or armour points, rounds of ammunition
 
 
 @dataclass(frozen=True)
@@ -134,6 +135,14 @@ class Facts:
             "damage_taken": self.damage_taken,
             "keys": sorted(self.keys_held),
         }
+
+
+def best_health(f: Facts, units_per_metre: float) -> Pickup | None:
+    """The health pickup in view worth the most per metre of the way (None when none is in view)."""
+    seen = [p for p in f.pickups if p.kind is PickupKind.HEALTH and p.in_view]
+    if not seen:
+        return None
+    return max(seen, key=lambda p: max(p.amount, 1.0) / (p.distance / units_per_metre + 2.0))
 
 
 def relative_bearing(pose: Pose, x: float, y: float) -> float:

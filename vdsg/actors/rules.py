@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 from vdsg.actors.base import Proposal
 from vdsg.engines.base import Units
-from vdsg.facts import Facts, PickupKind
+from vdsg.facts import Facts, best_health
 from vdsg.spec import GOALS, PRIORITY, PRIORITY_SCORES, Goal
 
 WANTED_LIFT = 100.0  # larger than any gap between priority scores
@@ -29,6 +29,8 @@ class RuleThresholds:
     dodge_within_s: float = 1.0
     search_after_hit_s: float = 2.0
     ammo_low_fraction: float = 0.25
+    engage_within_m: float = 20.0  # farther than this, only an enemy facing the pilot is engaged
+    melee_within_m: float = 3.0  # with nothing but a melee weapon, engage only this close
 
 
 class RuleActor:
@@ -66,9 +68,8 @@ class RuleActor:
         seen = f.visible_enemies()
         m = u.units_per_metre
 
-        health_in_view = [p for p in f.pickups if p.kind is PickupKind.HEALTH and p.in_view]
-        if health_in_view:
-            p = health_in_view[0]
+        p = best_health(f, m)
+        if p is not None:
             if f.health < t.heal_below * full or (f.health < t.heal_near_below * full and p.distance < t.heal_near_m * m):
                 out[Goal.HEAL] = f"health {f.health:.0f} and a {p.name} in view {p.distance / m:.1f} m away"
 
@@ -86,10 +87,14 @@ class RuleActor:
             side = "left" if x.bearing_deg > 0 else "right"
             out[Goal.DODGE] = f"a {x.kind} arriving in {x.eta_tics / u.tics_per_second:.1f} s from the {side}"
 
-        if seen and any(a.usable for a in f.arms):
-            e = seen[0]
+        ranged = any(a.usable and a.melee_range is None for a in f.arms)
+        reach = (t.engage_within_m if ranged else t.melee_within_m) * m
+        worth = [e for e in seen if e.distance <= reach or (ranged and e.faces_pilot)]
+        if worth and any(a.usable for a in f.arms):
+            e = worth[0]
             side = "left" if e.bearing_deg > 0 else "right"
-            out[Goal.ATTACK] = f"a {e.kind} in view {e.distance / m:.1f} m away, {abs(e.bearing_deg):.0f}° {side}"
+            facing = ", facing the pilot" if e.faces_pilot else ""
+            out[Goal.ATTACK] = f"a {e.kind} in view {e.distance / m:.1f} m away, {abs(e.bearing_deg):.0f}° {side}{facing}"
 
         if not seen and self._last_hit_tic is not None and f.tic - self._last_hit_tic <= t.search_after_hit_s * u.tics_per_second:
             out[Goal.SEARCH] = "hit without an enemy in view"
@@ -114,3 +119,4 @@ class RuleActor:
             if p is not None:
                 return f"ammunition low and a {p.name} on the radar {p.distance / m:.1f} m away"
         return None
+

@@ -149,6 +149,7 @@ class VizDoomEngine:
         self._started = False
         self._finished = False
         self._closed = False
+        self._tic = 0
 
     # --- configuration -------------------------------------------------------------------------
 
@@ -235,7 +236,7 @@ class VizDoomEngine:
             self._game.make_action(self._action(command, tics), int(tics))
         except Exception as exc:
             raise EngineError(f"vizdoom stopped: {type(exc).__name__}") from None
-        return self._observe()
+        return self._observe(self._tic + int(tics))
 
     def console_command(self, text: str) -> None:
         """Send a console command (`give shotgun`). It changes the game: for tests, never in a measured run."""
@@ -277,10 +278,15 @@ class VizDoomEngine:
             action[-1] = -command.turn_deg / max(1, tics)
         return action
 
-    def _observe(self) -> Observation:
+    def _observe(self, tic_expected: int | None = None) -> Observation:
         game = self._game
         values = {name: float(game.get_game_variable(v)) for name, v in zip(VARIABLES, self._variables)}
         tic = int(game.get_episode_time())
+        if tic == 0 and tic_expected is not None:
+            # After an exit ViZDoom reports episode time 0 (doom-facts §1.7): keep our own count.
+            # SPEC: an exit mid-step is counted as if the step's tics all ran.
+            tic = tic_expected
+        self._tic = tic
         pose = Pose(values["POSITION_X"], values["POSITION_Y"], values["ANGLE"] % 360.0, values["POSITION_Z"])
         counters = {
             "kills_map": values["KILLCOUNT"],

@@ -44,6 +44,13 @@ KEY_COLOURS: dict[str, str] = {
     "BlueCard": "blue", "BlueSkull": "blue", "RedCard": "red", "RedSkull": "red",
     "YellowCard": "yellow", "YellowSkull": "yellow",
 }
+# What a pickup gives (DOOM's item definitions): health/armour points, or rounds at skills 2–4.
+PICKUP_AMOUNT: dict[str, float] = {
+    "HealthBonus": 1, "Stimpack": 10, "Medikit": 25, "Soulsphere": 100, "Megasphere": 200, "Berserk": 100,
+    "ArmorBonus": 1, "GreenArmor": 100, "BlueArmor": 200,
+    "Clip": 10, "ClipBox": 50, "Shell": 4, "ShellBox": 20, "RocketAmmo": 1, "RocketBox": 5, "Cell": 20,
+    "CellPack": 100, "Backpack": 10,
+}
 PICKUP_CATEGORIES: dict[str, PickupKind] = {
     "Health": PickupKind.HEALTH, "Armor": PickupKind.ARMOUR, "Ammo": PickupKind.AMMO,
     "Weapon": PickupKind.WEAPON, "Key": PickupKind.KEY, "Powerup": PickupKind.POWERUP,
@@ -213,6 +220,7 @@ def _pickup(o: ObjectInfo, pose: Pose, distance: float, in_view: bool) -> Pickup
         weapon=WEAPON_PICKUPS.get(o.name),
         key=KEY_COLOURS.get(o.name),
         feeds=AMMO_FEEDS.get(o.name, ()),
+        amount=PICKUP_AMOUNT.get(o.name, 0.0),
     )
 
 
