@@ -155,8 +155,9 @@ class WolfDetail:
     use_target; eye_x, eye_y (the camera, 0x5700 behind the player's centre: every distance in
     `teacher` is measured from it); focal_px (218.75, the ray pitch), scale_px (218: a wall at
     perpendicular distance d tiles is ~scale_px/d pixels tall), fov_deg; teacher
-    (ColumnTeacher, one entry per frame column); last_use (what each USE press did during the
-    last step: door, elevator, pushwall, nothing); unsupported (enemies of the map this engine
+    (ColumnTeacher, one entry per frame column); last_use (what USE did on each tic of the last
+    step it was down: door, elevator, pushwall, nothing); level_end (None while playing, else
+    completed | secretlevel | victorious | died); unsupported (enemies of the map this engine
     does not run).
     """
 
@@ -177,6 +178,7 @@ class WolfDetail:
     fov_deg: float
     teacher: ColumnTeacher
     last_use: tuple[str, ...]
+    level_end: str | None
     unsupported: tuple[str, ...]
 
     def door_at(self, column: int, row: int) -> DoorInfo | None:
@@ -291,7 +293,7 @@ def build_detail(world: World, grid: TileGrid, teacher: ColumnTeacher, drawn: fr
         statics=tuple(_static_info(s) for s in world.all_statics),
         use_target=_use_target(world, grid), eye_x=eye_x, eye_y=eye_y,
         focal_px=PIXEL_FOCAL, scale_px=SCALE, fov_deg=FOV_DEG, teacher=teacher,
-        last_use=last_use, unsupported=tuple(world.unsupported),
+        last_use=last_use, level_end=world.game.playstate, unsupported=tuple(world.unsupported),
     )
 
 

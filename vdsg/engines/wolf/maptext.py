@@ -2,7 +2,7 @@
 
 A file is:
 
-    # comments anywhere
+    # comments (anywhere before `map:`)
     name: The Cellar
     legend:
       g: guard stand south          (extra or overriding legend entries, one per line)
@@ -13,7 +13,7 @@ Each character stands for a (plane 0, plane 1) pair. Floors carry no area number
 areas are the 4-connected floor regions between walls and doors, numbered in reading order, so
 the text says only what a person edits. Legend entries (DEFAULT_LEGEND lists the built-in ones):
 
-    wall N | pushwall N | switch | floor
+    wall N | pushwall N | switch | floor | floor secret (before a secret elevator's switch)
     door vertical|horizontal [gold|silver|elevator]
     player north|east|south|west
     static NAME           (a STATIC_TYPES name with spaces as underscores, e.g. ammo_clip)
@@ -30,7 +30,7 @@ from dataclasses import dataclass
 from vdsg.errors import MapFormatError
 
 from .constants import (
-    AMBUSHTILE, AREATILE, ELEVATORTILE, EXITTILE, FIRST_DOOR_CODE, FIRST_STATIC_CODE, ICONARROWS,
+    ALTELEVATORTILE, AMBUSHTILE, AREATILE, ELEVATORTILE, EXITTILE, FIRST_DOOR_CODE, FIRST_STATIC_CODE, ICONARROWS,
     MAPSIZE, MAX_WALL_CODE, NUMAREAS, PUSHABLETILE,
 )
 from .formats import MapPlanes
@@ -109,6 +109,8 @@ def legend_codes(entry: str, where: str) -> tuple[int, int]:
     try:
         if head == "floor" and not rest:
             return FLOOR, 0
+        if head == "floor" and rest == ["secret"]:
+            return ALTELEVATORTILE, 0
         if head in ("wall", "pushwall") and len(rest) == 1:
             code = int(rest[0], 0)
             if not 1 <= code <= MAX_WALL_CODE:
@@ -175,8 +177,12 @@ def parse_map_text(text: str, source: str = "map text") -> MapText:
 
 
 def _assign_areas(plane0: list[int], source: str) -> None:
-    """Number the floor regions (4-connected, doors and walls separate them) in reading order."""
-    area = 0
+    """Number the floor regions (4-connected, doors and walls separate them) in reading order.
+
+    Numbering starts at area 1: floor code 107 (area 0) is ALTELEVATORTILE, the floor in front
+    of a secret elevator, and is written only where the text asks for `floor secret`.
+    """
+    area = 1
     for start in range(MAPSIZE * MAPSIZE):
         if plane0[start] != FLOOR:
             continue

@@ -1,14 +1,13 @@
 """The free maps shipped with the package: text sources and the GAMEMAPS/MAPHEAD files built from them.
 
 The text files maps/map1.txt.. are the sources a person edits; maps/GAMEMAPS.VDS and
-maps/MAPHEAD.VDS are generated from them (`python -m vdsg.engines.wolf.shipped` rewrites them)
+maps/MAPHEAD.VDS are generated from them (`python -m vdsg.engines.wolf.build_maps` rewrites them)
 and shipped as package data, so the engine reads its own levels through the same loader as a
 user's WL6 files. A test checks that regenerating gives identical bytes.
 """
 
 from __future__ import annotations
 
-import sys
 from importlib import resources
 from pathlib import Path
 
@@ -45,9 +44,3 @@ def write_shipped(folder: Path) -> None:
     maphead, gamemaps = build_shipped()
     (folder / MAPHEAD_NAME).write_bytes(maphead)
     (folder / GAMEMAPS_NAME).write_bytes(gamemaps)
-
-
-if __name__ == "__main__":
-    target = Path(sys.argv[1]) if len(sys.argv) > 1 else Path(__file__).parent / "maps"
-    write_shipped(target)
-    print(f"wrote {target / MAPHEAD_NAME} and {target / GAMEMAPS_NAME}")
