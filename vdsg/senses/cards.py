@@ -19,7 +19,7 @@ from vdsg.senses.classes import Seen
 from vdsg.senses.labelling import ColumnLabels, runs
 from vdsg.senses.lesson import Lesson
 from vdsg.senses.quantiser import BINS, Quantiser
-from vdsg.senses.ranging import bearing_at_deg, column_bearings_deg
+from vdsg.senses.ranging import bearing_at_deg
 
 
 @dataclass(frozen=True)
@@ -94,14 +94,18 @@ def make_cards(
     return tuple(cards)
 
 
-def with_teacher(cards: tuple[Card, ...], lesson: Lesson, fov_deg: float) -> tuple[Card, ...]:
-    """The same cards, each carrying the teacher's distance where the teacher saw the same kind."""
-    bearings = column_bearings_deg(lesson.column_label.size, fov_deg)
-    euclid = lesson.distance_perp / np.cos(np.radians(bearings))
+def with_teacher(cards: tuple[Card, ...], lesson: Lesson) -> tuple[Card, ...]:
+    """The same cards, each carrying the teacher's distance where the teacher saw the same kind.
+
+    Measured the way the card's own distance is: the median d⊥ over the card's columns, along the
+    ray of the card's bearing.
+    """
     out = []
     for card in cards:
         span = slice(card.first_column, card.end_column)
-        same = (lesson.column_label[span] == int(card.kind)) & np.isfinite(euclid[span])
-        teacher = float(np.median(euclid[span][same])) if same.any() else None
+        same = (lesson.column_label[span] == int(card.kind)) & np.isfinite(lesson.distance_perp[span])
+        teacher = None
+        if same.any():
+            teacher = float(np.median(lesson.distance_perp[span][same])) / math.cos(math.radians(card.bearing_deg))
         out.append(replace(card, teacher_distance=teacher))
     return tuple(out)

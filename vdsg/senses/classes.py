@@ -11,8 +11,8 @@ teacher (benchmarks/senses_eye.py):
   segment's summed log-likelihood is divided by `evidence_temper` (≈ pixels per independent
   observation); without it a long wall segment of a brown texture "proves" an imp;
 - prior calibration: the column prior log P(class) learned from the teacher's column labels gets an
-  offset per class, nudged after every comparison by `calibration_rate` × (teacher's count − eye's
-  count) / columns, so the eye names each class about as often as the teacher does.
+  offset per class, fitted online by logistic regression of the teacher's labels on the eye's
+  column scores (`calibrate`), so the scores mean what they say.
 """
 
 from __future__ import annotations
@@ -53,7 +53,7 @@ class ModelSettings:
     cap: float = 20_000.0  # pixels past which a histogram is halved (≈ 15 frames of walls)
     prior_cap: float = 20_000.0  # columns past which the column prior is halved
     evidence_temper: float = 5.0  # pixels per independent observation
-    calibration_rate: float = 1.0  # nats per column of surplus, per comparison
+    calibration_rate: float = 5.0  # step size of the online logistic fit of the prior offsets
 
 
 class ClassModels:
@@ -85,16 +85,26 @@ class ClassModels:
         while self.column_counts.sum() > self.settings.prior_cap:
             self.column_counts *= 0.5
 
-    def calibrate(self, teacher_labels: np.ndarray, eye_labels: np.ndarray) -> None:
-        """Nudge the prior offsets so the eye names each class as often as the teacher does.
+    def calibrate(self, teacher_labels: np.ndarray, scores: np.ndarray) -> None:
+        """One step of fitting the prior offsets to the teacher by logistic regression.
 
-        Only columns the teacher names count (negative = unnamed); an offset rises when the eye
-        named its class less often than the teacher, and falls when more often.
+        scores: (len(THINGS), C) the column scores the eye chose from (they already include the
+        offsets). Over the columns the teacher names, p = softmax of the scores; the offsets move
+        along the gradient of the teacher's log-likelihood, Σ (1[teacher = c] − p_c) / C. A class
+        the eye can never tell apart ends up rarely chosen, instead of being chosen as often as
+        the teacher sees it and being wrong every time.
         """
         named = teacher_labels >= 0
-        want = np.bincount(teacher_labels[named], minlength=len(CLASSES))
-        said = np.bincount(eye_labels[named & (eye_labels >= 0)], minlength=len(CLASSES))
-        self.calibration += self.settings.calibration_rate * (want - said) / max(1, teacher_labels.size)
+        voting = np.isfinite(scores).all(axis=1)  # only classes that vote have an offset to fit
+        if not named.any() or not voting.any():
+            return
+        classes = np.array([int(c) for c in THINGS])[voting]
+        s = scores[voting][:, named]
+        p = np.exp(s - s.max(axis=0, keepdims=True))
+        p /= p.sum(axis=0, keepdims=True)
+        target = teacher_labels[named][None, :] == classes[:, None]
+        step = (target - p).sum(axis=1) / teacher_labels.size
+        self.calibration[classes] += self.settings.calibration_rate * step
 
     # --- reading -----------------------------------------------------------------------------
 

@@ -125,7 +125,7 @@ class Eye:
         """Score `look` against the lesson of the same frame, and add it to the running score."""
         comparison = compare(look.labels.label, look.distance_perp, lesson, self.ranger.k_table())
         self.score.add(comparison)
-        self.models.calibrate(lesson.column_label, look.labels.label)
+        self.models.calibrate(lesson.column_label, look.labels.scores)
         return comparison
 
     def look_and_learn(self, frame: np.ndarray, lesson: Lesson | None) -> Look:
@@ -135,7 +135,7 @@ class Eye:
             self.compare(look, lesson)
             self.learn(look, lesson)
             look = Look(look.bins, look.labels, look.distance_perp, look.distance,
-                        with_teacher(look.cards, lesson, self.units.fov_deg), look.profile)
+                        with_teacher(look.cards, lesson), look.profile)
             self.last = look
         return look
 

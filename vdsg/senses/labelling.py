@@ -35,6 +35,7 @@ class ColumnLabels:
     bottom: np.ndarray  # (C,) int, one past its last row
     margin: np.ndarray  # (C,) log-likelihood margin over the runner-up (inf when unopposed)
     confidence: np.ndarray  # (C,) in [0.5, 1]
+    scores: np.ndarray  # (len(THINGS), C) each thing class's best score, −inf where it does not vote
 
     @property
     def height_rows(self) -> np.ndarray:
@@ -44,14 +45,6 @@ class ColumnLabels:
 def _running_max(a: np.ndarray) -> np.ndarray:
     """max over r' ≤ r, along rows."""
     return np.maximum.accumulate(a, axis=0)
-
-
-def _strict_running_max(a: np.ndarray) -> np.ndarray:
-    """max over r' < r, along rows (−inf at r = 0)."""
-    out = np.empty_like(a)
-    out[0] = -np.inf
-    out[1:] = np.maximum.accumulate(a[:-1], axis=0)
-    return out
 
 
 def _cumulative(loglik: np.ndarray) -> np.ndarray:
@@ -107,18 +100,18 @@ def label_columns(
     candidates = [c for c in THINGS if votes[c]]
     if not candidates:
         empty = np.full(columns, NONE)
-        return ColumnLabels(empty, np.zeros(columns, int), np.zeros(columns, int), np.zeros(columns), np.full(columns, 0.5))
+        return ColumnLabels(empty, np.zeros(columns, int), np.zeros(columns, int), np.zeros(columns),
+                            np.full(columns, 0.5), np.full((len(THINGS), columns), -np.inf))
     edge = 0.0 if boundary is None else boundary
-    entry, ends = [], []
-    for cls in candidates:
-        prefix = ceiling if cls in STRUCTURE else before_sprite
-        start_score = prefix - cum[cls] + edge  # choose the thing's first row t: prefix ends at t
-        best_start = _strict_running_max(start_score)
-        ends.append(best_start + cum[cls] - floor + floor_total + edge + log_prior[cls])  # ends at b
-        entry.append(start_score)
-    ends_a = np.stack(ends)  # (K, R+1, C)
-    score = ends_a.max(axis=1)  # (K, C)
-    return _decode(candidates, np.stack(entry), ends_a, score)
+    # All candidates at once, stacked on a first axis (K, R+1, C): numpy calls, not rows, cost here.
+    prefix = np.stack([ceiling if cls in STRUCTURE else before_sprite for cls in candidates])
+    thing = cum[[int(c) for c in candidates]]
+    entry = prefix - thing + edge  # choose the thing's first row t: the prefix ends at t
+    best_start = np.full_like(entry, -np.inf)
+    best_start[:, 1:] = np.maximum.accumulate(entry[:, :-1], axis=1)  # best t < b
+    prior = np.array([log_prior[c] for c in candidates])[:, None, None]
+    ends = best_start + thing - floor + floor_total + edge + prior  # the thing ends at b
+    return _decode(candidates, entry, ends, ends.max(axis=1))
 
 
 def _decode(candidates: list[Seen], entry: np.ndarray, ends: np.ndarray, score: np.ndarray) -> ColumnLabels:
@@ -137,7 +130,9 @@ def _decode(candidates: list[Seen], entry: np.ndarray, ends: np.ndarray, score: 
     with np.errstate(over="ignore"):
         confidence = 1.0 / (1.0 + np.exp(-margin))
     labels = np.array([int(c) for c in candidates])[winner]
-    return ColumnLabels(labels, top, bottom, margin, confidence)
+    scores = np.full((len(THINGS), columns), -np.inf)
+    scores[[THINGS.index(c) for c in candidates]] = score
+    return ColumnLabels(labels, top, bottom, margin, confidence, scores)
 
 
 def runs(labels: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
