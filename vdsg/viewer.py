@@ -1,0 +1,284 @@
+"""The Rerun recording of a run (`vdsg play --rerun PATH`): frames, the 2-D map, goals, receipts, vitals.
+
+It watches the Referee through `Hooks.on_decision` and never changes a decision: it reads the
+observation, the facts and the record line, and writes to an .rrd file. Nothing is spawned and no
+connection is opened — the file sink streams each decision to disk as it is logged, so memory
+stays bounded however long the run. Open the file later with `rerun PATH` on a machine with a display.
+
+What is logged, on two timelines (`decision`, the decision number; `game_time`, the engine's clock):
+  frame               the rendered view, JPEG-compressed (when the engine renders one)
+  map/walls           the map's lines, once (DOOM: from the navigator's WAD geometry)
+  map/pilot, map/trail, map/route
+                      the pose and heading, the path walked so far, the route ahead (when planned)
+  map/enemies, map/pickups
+                      what the situation report saw this decision
+  decision            A(s), the orders with their receipts, A_O(s), goal, reason, buttons: a text page
+  log/goal, log/orders, log/damage
+                      text log entries: the goal and reason every decision, receipt changes, hits
+  vitals/*, damage/*  scalar plots: health, armour, damage dealt and taken
+
+Rerun's 2-D views put y downwards; map points are logged as (x, -y) so north is up. The file has
+no footer (see RerunLog), so Rerun prints one WARN line saying so when the file is opened; that is
+expected.
+"""
+
+from __future__ import annotations
+
+import sys
+import uuid
+from pathlib import Path
+from typing import Any, Mapping, Sequence
+
+import numpy as np
+
+from vdsg.engines.base import Observation, Units
+from vdsg.errors import RecordError
+from vdsg.facts import Facts
+
+APP_ID = "vdsg"
+JPEG_QUALITY = 75
+TRAIL_POINTS = 2048  # at most this many trail points are kept; past it, every other one is dropped
+
+WALL = (200, 200, 200)
+STEP = (90, 90, 90)
+PILOT = (80, 160, 255)
+ROUTE = (255, 210, 0)
+ENEMY = (235, 60, 50)
+PICKUP = (70, 210, 90)
+
+
+class RerunLog:
+    """One .rrd file for one run. Call `on_decision` per decision (it is a Referee hook), then `close`."""
+
+    def __init__(self, path: Path, units: Units, *, walls: Sequence[tuple[tuple[float, float], tuple[float, float], bool]] = (),
+                 route=None, recording_id: str | None = None) -> None:
+        """`walls`: (v1, v2, blocks) per map line; `route`: an object whose `last_plan.path` is the route ahead."""
+        import rerun as rr
+
+        self._rr = rr
+        self.path = Path(path)
+        self.units = units
+        self._route_source = route
+        self._last_plan: Any = None
+        self._route_shown = False
+        self._trail = Trail(units.player_radius)
+        self._goal: str | None = None
+        self._receipts: dict[str, tuple[str, str | None]] = {}
+        self.decisions = 0
+        self.failed: str | None = None  # why logging stopped, if it did; the run itself goes on
+        self._rec = rr.RecordingStream(APP_ID, recording_id=recording_id or str(uuid.uuid4()))
+        try:
+            self.path.parent.mkdir(parents=True, exist_ok=True)
+            # No footer: a footer means keeping every chunk's metadata in memory until the end.
+            # The file is still a valid .rrd; `rerun rrd optimize` can add one afterwards.
+            self._rec.save(self.path, default_blueprint=_blueprint(), write_footer=False)
+        except OSError as exc:
+            raise RecordError(f"cannot write a Rerun recording at `{self.path}`: {exc.strerror or exc}") from None
+        except RuntimeError as exc:  # the SDK's own file sink reports failures this way
+            reason = str(exc).split(", path:")[0].strip().lower() or type(exc).__name__
+            raise RecordError(f"cannot write a Rerun recording at `{self.path}`: {reason}") from None
+        if walls:
+            self._log_walls(walls)
+
+    # --- the hook ------------------------------------------------------------------------------
+
+    def on_decision(self, obs: Observation, facts: Facts, line: Mapping[str, Any]) -> None:
+        """Log one decision. A failure stops the recording (said once on stderr), never the run."""
+        if self.failed is not None:
+            return
+        try:
+            self._log_decision(obs, facts, line)
+            self.decisions += 1
+        except Exception as exc:  # a viewer must not end a run: anything it raises stops only the viewer
+            self.failed = f"{type(exc).__name__}: {exc}"
+            print(f"vdsg: the Rerun recording `{self.path}` stopped at decision {line.get('n')}: {self.failed}",
+                  file=sys.stderr)
+
+    def finish(self, summary: Mapping[str, Any] | None = None) -> None:
+        """Log the run's summary (if given), flush and close the file. Calling it again does nothing."""
+        if self._rec is None:
+            return
+        rr = self._rr
+        if summary is not None and self.failed is None:
+            text = (f"{summary.get('outcome')} after {summary.get('decisions')} decisions; damage dealt "
+                    f"{summary.get('damage_dealt', 0):.0f}, taken {summary.get('damage_taken', 0):.0f}")
+            self._rec.log("log/summary", rr.TextLog(text, level=rr.TextLogLevel.INFO))
+        self._rec.flush()
+        self._rec.disconnect()
+        self._rec = None
+
+    close = finish
+
+    def __enter__(self) -> "RerunLog":
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.finish()
+
+    # --- what one decision logs ----------------------------------------------------------------
+
+    def _log_decision(self, obs: Observation, facts: Facts, line: Mapping[str, Any]) -> None:
+        rr, rec = self._rr, self._rec
+        rec.set_time("decision", sequence=int(line["n"]))
+        rec.set_time("game_time", duration=obs.tic / self.units.tics_per_second)
+        if obs.frame is not None:
+            rec.log("frame", rr.Image(np.ascontiguousarray(obs.frame), color_model="RGB").compress(JPEG_QUALITY))
+        self._log_map(obs, facts)
+        self._log_words(line)
+        self._log_numbers(obs, line)
+
+    def _log_map(self, obs: Observation, facts: Facts) -> None:
+        rr, rec = self._rr, self._rec
+        here = _flip(obs.pose.x, obs.pose.y)
+        heading = np.radians(obs.pose.angle_deg)
+        arrow = self.units.units_per_metre * np.array([np.cos(heading), -np.sin(heading)])
+        rec.log("map/pilot/position", rr.Points2D([here], colors=[PILOT], radii=self.units.player_radius))
+        rec.log("map/pilot/heading", rr.Arrows2D(origins=[here], vectors=[arrow], colors=[PILOT]))
+        if self._trail.add(obs.pose.x, obs.pose.y):
+            rec.log("map/trail", rr.LineStrips2D([self._trail.points()], colors=[PILOT]))
+        self._log_route()
+        seen = [e for e in facts.enemies if e.in_view]
+        rec.log("map/enemies", rr.Points2D([_flip(e.x, e.y) for e in seen], colors=[ENEMY] * len(seen),
+                                           labels=[e.kind for e in seen], radii=self.units.player_radius))
+        shown = [p for p in facts.pickups if p.in_view]
+        rec.log("map/pickups", rr.Points2D([_flip(p.x, p.y) for p in shown], colors=[PICKUP] * len(shown),
+                                           labels=[p.name for p in shown], radii=self.units.player_radius / 2))
+
+    def _log_route(self) -> None:
+        """The route ahead, when the lane planned one this decision; cleared when it did not."""
+        plan = getattr(self._route_source, "last_plan", None)
+        path = getattr(plan, "path", None) if plan is not self._last_plan else None
+        self._last_plan = plan
+        if path:
+            self._rec.log("map/route", self._rr.LineStrips2D([[_flip(x, y) for x, y in path]], colors=[ROUTE]))
+            self._route_shown = True
+        elif self._route_shown:
+            self._rec.log("map/route", self._rr.Clear(recursive=False))
+            self._route_shown = False
+
+    def _log_words(self, line: Mapping[str, Any]) -> None:
+        rr, rec = self._rr, self._rec
+        goal, reason = line["goal"], line["reason"]
+        target = " ".join(x for x in (line.get("target"), line.get("route")) if x)
+        level = rr.TextLogLevel.INFO if goal != self._goal else rr.TextLogLevel.DEBUG
+        rec.log("log/goal", rr.TextLog(f"{goal}: {reason}" + (f"; {target}" if target else ""), level=level))
+        self._goal = goal
+        for r in line["receipts"]:
+            state = (r["status"], r.get("reason"))
+            if self._receipts.get(r["order"]) != state:
+                self._receipts[r["order"]] = state
+                tail = f": {state[1]}" if state[1] else ""
+                level = rr.TextLogLevel.INFO if state[0] == "in force" else rr.TextLogLevel.WARN
+                rec.log("log/orders", rr.TextLog(f"`{r['order']}` {state[0]}{tail}", level=level))
+        hit = line.get("damage")
+        if hit:
+            rec.log("log/damage", rr.TextLog(f"{hit['amount']:.0f} damage from {hit['source']} while {hit['goal']}",
+                                             level=rr.TextLogLevel.WARN))
+        rec.log("decision", rr.TextDocument(decision_page(line), media_type=rr.MediaType.MARKDOWN))
+
+    def _log_numbers(self, obs: Observation, line: Mapping[str, Any]) -> None:
+        rr, rec = self._rr, self._rec
+        rec.log("vitals/health", rr.Scalars(float(obs.health)))
+        if obs.armour is not None:
+            rec.log("vitals/armour", rr.Scalars(float(obs.armour)))
+        for name in ("damage_dealt", "damage_taken"):
+            if name in obs.counters:
+                rec.log(f"damage/{name.removeprefix('damage_')}", rr.Scalars(float(obs.counters[name])))
+
+    def _log_walls(self, walls) -> None:
+        rr = self._rr
+        for name, blocks, colour in (("map/walls", True, WALL), ("map/steps", False, STEP)):
+            strips = [[_flip(*v1), _flip(*v2)] for v1, v2, b in walls if b == blocks]
+            if strips:
+                self._rec.log(name, rr.LineStrips2D(strips, colors=[colour]), static=True)
+
+
+class Trail:
+    """The path walked, as a polyline with points at least `spacing` apart, never more than TRAIL_POINTS."""
+
+    def __init__(self, spacing: float) -> None:
+        self.spacing = spacing
+        self._points: list[tuple[float, float]] = []
+
+    def add(self, x: float, y: float) -> bool:
+        """Keep (x, y) if it is far enough from the last point kept; True when the trail changed."""
+        if self._points:
+            lx, ly = self._points[-1]
+            if (x - lx) ** 2 + (y - ly) ** 2 < self.spacing ** 2:
+                return False
+        self._points.append((x, y))
+        if len(self._points) > TRAIL_POINTS:
+            kept = self._points[::2]
+            if kept[-1] != self._points[-1]:
+                kept.append(self._points[-1])
+            self._points = kept
+            self.spacing *= 2
+        return True
+
+    def points(self) -> list[tuple[float, float]]:
+        return [_flip(x, y) for x, y in self._points]
+
+
+def decision_page(line: Mapping[str, Any]) -> str:
+    """One decision as a short Markdown page: the contract's sets, the orders, the choice, the buttons."""
+    receipts = "\n".join(f"- `{r['order']}` {r['status']}" + (f": {r['reason']}" if r.get("reason") else "")
+                         for r in line["receipts"]) or "- none"
+    fallback = "" if line.get("met", True) else " (fallback: no order could be met)"
+    return (
+        f"**decision {line['n']}** — {line['goal']}: {line['reason']}\n\n"
+        f"A(s): {', '.join(line['A'])}\n\n"
+        f"A_O(s): {', '.join(line['A_O'])}{fallback}\n\n"
+        f"orders:\n{receipts}\n\n"
+        f"buttons: {' '.join(line['buttons']['pressed']) or 'none'} → after the mask: "
+        f"{' '.join(line['masked']['pressed']) or 'none'}\n"
+    )
+
+
+def _flip(x: float, y: float) -> tuple[float, float]:
+    return (float(x), -float(y))
+
+
+def _blueprint():
+    import rerun.blueprint as rrb
+
+    return rrb.Blueprint(
+        rrb.Horizontal(
+            rrb.Vertical(rrb.Spatial2DView(origin="/frame", name="view"),
+                         rrb.TextDocumentView(origin="/decision", name="decision")),
+            rrb.Vertical(rrb.Spatial2DView(origin="/map", name="map"),
+                         rrb.TimeSeriesView(origin="/", contents=["/vitals/**", "/damage/**"], name="vitals"),
+                         rrb.TextLogView(origin="/log", name="log")),
+        ),
+        collapse_panels=True,
+    )
+
+
+def map_walls(navigator) -> list[tuple[tuple[float, float], tuple[float, float], bool]]:
+    """The DOOM navigator's map lines as (v1, v2, blocks): one-sided or impassable lines block."""
+    return [(ln.v1, ln.v2, (not ln.two_sided) or ln.impassable) for ln in navigator.map.linedefs]
+
+
+def attach_rerun(run, path: Path) -> RerunLog:
+    """Record `run` (a vdsg.session.Run) to the .rrd file at `path`, decision by decision.
+
+    Adds the recorder to the referee's `on_decision` hooks. The Referee has no end-of-run hook, so
+    `run.play` is wrapped to log the summary and close the file when the episode ends, whatever
+    way it ends. The returned RerunLog can also be closed by hand (closing twice is harmless).
+    """
+    navigator = run.extras.get("navigator")
+    walls = map_walls(navigator) if navigator is not None and hasattr(navigator, "map") else ()
+    router = getattr(run.referee.actuator, "router", None)
+    log = RerunLog(Path(path), run.engine.units, walls=walls, route=router)
+    run.referee.hooks.on_decision.append(log.on_decision)
+    play = run.play
+
+    def play_then_close() -> dict:
+        summary = None
+        try:
+            summary = play()
+            return summary
+        finally:
+            log.finish(summary)
+
+    run.play = play_then_close
+    return log
