@@ -28,7 +28,8 @@ class FollowResult:
     positions: list[tuple[float, float]] = field(default_factory=list)
     reasons: list[tuple[int, str]] = field(default_factory=list)
     stuck_points: list[tuple[float, float]] = field(default_factory=list)
-    plan_ms: list[float] = field(default_factory=list)
+    plan_ms: list[float] = field(default_factory=list)  # wall-clock time of each plan()
+    plan_cpu_ms: list[float] = field(default_factory=list)  # this thread's CPU time of each plan()
 
 
 def embedded_iwad() -> str:
@@ -80,9 +81,10 @@ def follow(nav: Navigator, game, decisions: int, stop_at_exit: bool = True) -> F
         x, y, angle = (float(v) for v in state.game_variables)
         if nav.wants_heights:
             nav.update_heights((s.id, s.floor_height, s.ceiling_height) for s in state.sectors)
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.thread_time()
         plan = nav.plan(x, y, angle)
         result.plan_ms.append((time.perf_counter() - t0) * 1000.0)
+        result.plan_cpu_ms.append((time.thread_time() - c0) * 1000.0)
         result.positions.append((x, y))
         if plan.reason != last_reason:
             result.reasons.append((n, plan.reason))

@@ -2,7 +2,7 @@
 
 Rooms that share an edge become two-sided lines; an edge with nothing on the other side becomes a
 one-sided (impassable) wall, as in Freedoom. A special is put on an edge by giving its endpoints
-and the room its front side must face.
+and the room its front side must face; every piece of the edge between them carries it.
 """
 
 from __future__ import annotations
@@ -44,8 +44,8 @@ class Special:
 def build_map(rooms: list[Room], specials: tuple[Special, ...] = (), things: tuple = (),
               start: tuple[float, float] = (0.0, 0.0), name: str = "MAP01") -> DoomMap:
     """A DoomMap from rooms, specials on their edges, and things (type, x, y) plus a player start."""
-    xs = sorted({v for r in rooms for v in (r.x0, r.x1)})
-    ys = sorted({v for r in rooms for v in (r.y0, r.y1)})
+    xs = sorted({v for r in rooms for v in (r.x0, r.x1)} | {v for sp in specials for v in (sp.x1, sp.x2)})
+    ys = sorted({v for r in rooms for v in (r.y0, r.y1)} | {v for sp in specials for v in (sp.y1, sp.y2)})
     segments: set[tuple[float, float, float, float]] = set()
     for r in rooms:
         for y in (r.y0, r.y1):
@@ -85,7 +85,7 @@ def _line(index: int, seg, rooms: list[Room], specials) -> Linedef | None:
         return None
     special, tag, want_front = 0, 0, None
     for sp in specials:
-        if {(sp.x1, sp.y1), (sp.x2, sp.y2)} == {(x1, y1), (x2, y2)}:
+        if _within(sp, x1, y1) and _within(sp, x2, y2):
             special, tag, want_front = sp.special, sp.tag, sp.front
     if right is None or (want_front is not None and left == want_front):
         x1, y1, x2, y2 = x2, y2, x1, y1
@@ -96,3 +96,9 @@ def _line(index: int, seg, rooms: list[Room], specials) -> Linedef | None:
     if left == right:
         return None
     return Linedef(index, (x1, y1), (x2, y2), flags, special, tag, right, back)
+
+
+def _within(sp: Special, x: float, y: float) -> bool:
+    """Whether (x, y) lies on the special's (axis-aligned) edge."""
+    return (min(sp.x1, sp.x2) <= x <= max(sp.x1, sp.x2)
+            and min(sp.y1, sp.y2) <= y <= max(sp.y1, sp.y2))

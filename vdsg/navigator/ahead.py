@@ -26,10 +26,11 @@ class Ahead:
 
     waypoint: tuple[float, float]
     index: int  # index into the path of the cell the waypoint belongs to
-    mode: str  # "walk", "door", "lift-call", "lift-ride", "lift-wait", "arrive"
+    mode: str  # "walk", "door", "lift-call", "lift-board", "lift-ride", "lift-wait", "arrive"
     wait: bool
     door: Door | None = None
     lift: Lift | None = None
+    rising: bool = False  # the door ahead is opening
 
 
 def look_ahead(dg: DoomGrid, features: Features, edges: np.ndarray, path: list[int],
@@ -58,17 +59,20 @@ def _deal_with(dg: DoomGrid, features: Features, path: list[int], i: int,
     for sector in sorted(sectors):
         door = features.doors.get(sector)
         if door is not None and dg.ceilings[sector] - dg.floors[sector] < dg.body.height:
+            # Rising or not, keep pressing toward it: the pilot passes the moment it is high enough.
+            rising = bool(dg.ceilings[sector] > dg.previous_ceilings[sector])
             if door.opened_by == "use" and door.use_lines:
                 aim = _nearest_point_on_lines(dg, door.use_lines, grid.centre(there))
-                return Ahead(aim, i + 1, "door", False, door=door)
-            return Ahead(grid.centre(there), i + 1, "door", False, door=door)
+                return Ahead(aim, i + 1, "door", False, door=door, rising=rising)
+            return Ahead(grid.centre(there), i + 1, "door", False, door=door, rising=rising)
     lifts = [features.lifts[s] for s in sorted(sectors) if s in features.lifts]
     if not lifts:
         return None
     lift = lifts[0]
-    on_lift = lift.sector in set(dg.sectors_of(path[0]).tolist())
-    if on_lift:
-        return Ahead(pose, 0, "lift-ride", True, lift=lift)
+    if lift.sector in set(dg.sectors_of(path[0]).tolist()):
+        return Ahead(pose, 0, "lift-ride", True, lift=lift)  # on it: it will carry the pilot
+    if lift.sector in set(dg.sectors_of(here).tolist()) and i > 0:
+        return Ahead(grid.centre(here), i, "lift-board", False, lift=lift)  # it is here: get on
     floor = dg.floors[lift.sector]
     moving = lift.low + 1.0 < floor < lift.high - 1.0
     # A switch is used from its front side only: call the lift from a switch facing the pilot.

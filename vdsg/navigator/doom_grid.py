@@ -3,6 +3,8 @@
 The rules, in DOOM's terms (every threshold comes from a Body, see `doom_body`):
 - a one-sided or impassable line is a wall; a cell is not free when its centre lies strictly within
   the body's radius of a wall (exact point-to-segment distance, so a 48-unit passage stays open);
+- a solid thing (a column, a lamp, a barrel...) blocks the cells whose centre is closer than the sum
+  of the two radii on both axes (the engine collides actors as boxes);
 - the body standing at a cell touches every sector within its radius; its floor there is the
   highest of their floors and its ceiling the lowest of their ceilings (as the engine does with
   the player's box);
@@ -46,6 +48,15 @@ LIFT_ENTER_COST = 2
 LIFT_DEPENDENT_COST = 48
 PAD_CELLS = 2
 
+# Solid things that stand on the floor, by editor number → radius (from vizdoom.pk3's
+# actors/doom/doomdecorations.txt and doommisc.txt: the +SOLID actors of mapinfo/doomitems.txt).
+# The hanging bodies (49-53, 73-78) are solid too, but hang from the ceiling and ZDoom gives actors
+# their real height, so the player walks under them; they are left out.
+SOLID_THINGS = {25: 16, 26: 16, 27: 16, 28: 16, 29: 16, 30: 16, 31: 16, 32: 16, 33: 16, 35: 16,
+                36: 16, 37: 16, 41: 16, 42: 16, 43: 16, 44: 16, 45: 16, 46: 16, 47: 16, 48: 16,
+                54: 32, 55: 16, 56: 16, 57: 16, 70: 16, 72: 16, 85: 16, 86: 16, 2028: 16,
+                2035: 10, 5050: 16}
+
 
 def doom_body(units=None) -> Body:
     """DOOM's player as a Body; the radius and the metre come from the adapter's Units if given."""
@@ -59,8 +70,9 @@ def doom_body(units=None) -> Body:
 class DoomGrid:
     """A Grid built from a DoomMap plus the per-cell sector facts needed to re-derive it live."""
 
-    def __init__(self, doom_map: DoomMap, features: Features, body: Body):
+    def __init__(self, doom_map: DoomMap, features: Features, body: Body, skill: int = 3):
         self.map = doom_map
+        self.skill = skill
         self.features = features
         self.body = body
         self.segments = doom_map.segments()
@@ -119,7 +131,21 @@ class DoomGrid:
         for _, rows, cols in points_near_segments(grid.centres_x(), grid.centres_y(), grid.origin,
                                                   grid.cell, self.segments[wall], radius):
             near_wall[rows, cols] = True
-        grid.free = (self.centre_sector >= 0) & ~near_wall
+        grid.free = (self.centre_sector >= 0) & ~near_wall & ~self._near_solid_things()
+
+    def _near_solid_things(self) -> np.ndarray:
+        grid = self.grid
+        xs, ys = grid.centres_x(), grid.centres_y()
+        blocked = np.zeros((grid.ny, grid.nx), dtype=bool)
+        for thing in self.map.things:
+            radius = SOLID_THINGS.get(thing.type)
+            if radius is None or not thing.present_at(self.skill):
+                continue
+            reach = radius + self.body.radius
+            cols = np.flatnonzero(np.abs(xs - thing.x) < reach)
+            rows = np.flatnonzero(np.abs(ys - thing.y) < reach)
+            blocked[np.ix_(rows, cols)] = True
+        return blocked
 
     def _build_incidence(self) -> None:
         """(cell, sector) pairs: every sector within the body's radius of each free cell centre."""

@@ -88,6 +88,7 @@ class Grid:
                                          (8, *shape)).copy()
         self.learned = np.zeros(shape, dtype=bool)
         self.version = 0
+        self.loosened_at = 0  # the last version at which an edge appeared or got cheaper
         self._passable_cache: tuple[tuple[int, int], np.ndarray] | None = None
         self.offsets = np.array([dy * self.nx + dx for dx, dy in DIRECTIONS], dtype=np.int64)
 
@@ -129,10 +130,14 @@ class Grid:
 
     # ----- changes -----------------------------------------------------------------------------
 
-    def touch(self) -> None:
-        """Something that routes depend on changed: cached routes are stale."""
+    def touch(self, loosened: bool = True) -> None:
+        """Something that routes depend on changed: cached routes are stale. `loosened`: an edge
+        may have appeared or got cheaper (else routes can only have got longer, and a cached field
+        can be repaired instead of searched again)."""
         self.version += 1
         self._passable_cache = None
+        if loosened:
+            self.loosened_at = self.version
 
     def seal_border(self) -> None:
         """No edge leaves the grid (so flat-index neighbours never wrap round a row)."""
@@ -147,28 +152,33 @@ class Grid:
         """Set edges[:, rows, cols] (and their costs), shape (8, k); bump the version on a change."""
         border = (rows == 0) | (rows == self.ny - 1) | (cols == 0) | (cols == self.nx - 1)
         edges = edges & ~border[None, :]
-        same = np.array_equal(self.edges[:, rows, cols], edges)
+        before = self.edges[:, rows, cols]
+        loosened = bool((edges & ~before).any())
+        same = np.array_equal(before, edges)
         if costs is not None:
-            same = same and np.array_equal(self.edge_cost[:, rows, cols], costs)
+            old_costs = self.edge_cost[:, rows, cols]
+            loosened |= bool((edges & (costs < old_costs)).any())
+            same = same and np.array_equal(old_costs, costs)
             self.edge_cost[:, rows, cols] = costs
         if same:
             return False
         self.edges[:, rows, cols] = edges
-        self.touch()
+        self.touch(loosened)
         return True
 
     def learn_blocked(self, cells: Iterable[Cell]) -> list[Cell]:
-        """Block cells as evidence; protected (door/lift) cells are refused. Returns the new ones."""
+        """Block open cells as evidence; protected (door/lift) cells are refused, and cells that are
+        not free need no evidence. Returns the cells newly blocked."""
         new = []
         for cell in cells:
-            if not self.inside(cell.ix, cell.iy):
+            if not self.inside(cell.ix, cell.iy) or not self.free[cell.iy, cell.ix]:
                 continue
             if self.protected[cell.iy, cell.ix] or self.learned[cell.iy, cell.ix]:
                 continue
             self.learned[cell.iy, cell.ix] = True
             new.append(Cell(cell.ix, cell.iy))
         if new:
-            self.touch()
+            self.touch(loosened=False)  # a block only removes edges
         return new
 
     # ----- what the planner reads --------------------------------------------------------------

@@ -17,9 +17,16 @@ import numpy as np
 
 
 from vdsg.navigator.grid import STRAIGHT_COST, Grid
-from vdsg.navigator.wavefront import INF, Field, backward_field, forward_field, path_from, path_to
+from vdsg.navigator.sightline import walkable_lines
+from vdsg.navigator.wavefront import (INF, Field, backward_field, forward_field, path_from, path_to,
+                                      repair_backward)
 
 ROUTE_MARGIN = 96  # cost units searched beyond the pilot's cell (48 straight cells)
+# A repair searches a quarter of the margin beyond the pilot: it runs right after the pilot was
+# found stuck, and the next repair (or a fresh search) covers a later deviation.
+REPAIR_MARGIN_DIVISOR = 4
+LOCATE_CELLS = 3  # a fixed route answers a start this many cells from its path ...
+LOCATE_AHEAD = 32  # ... at most this many path cells beyond where the pilot was last
 CACHE_SIZE = 24
 
 
@@ -38,33 +45,59 @@ class Target:
 
 @dataclass
 class Route:
-    """A cost field toward a target: backward (answers any start it reached) or forward (answers
-    only its own source, the pilot's cell when it was searched)."""
+    """A way to a target: a backward cost field (answers every start it reached), or a fixed
+    cell path from a forward search (answers starts within a straight walkable line of it)."""
 
     target: Target
     field: Field
     version: int
     keys: int
     complete: bool  # the search exhausted the grid: it answers every start
-    goal_cell: int | None = None  # forward routes: the goal cell the search stopped at
-    source: int | None = None  # forward routes: the start cell
+    path: list[int] | None = None  # fixed routes: the cells from the searched start to the goal
+    grid: Grid | None = None  # fixed routes: the grid they were searched on
+    _last: int = 0
+
+    def locate(self, start: int) -> int | None:
+        """Fixed routes: the furthest path cell, a little behind to well ahead of where the pilot
+        was last, within LOCATE_CELLS of `start` and in a straight walkable line from it (string-
+        pulled running cuts corners, so the pilot is rarely on the path itself)."""
+        grid, path = self.grid, self.path
+        here = grid.unflat(start)
+        lo, hi = max(self._last - 2, 0), min(self._last + LOCATE_AHEAD, len(path))
+        near = [i for i in range(lo, hi)
+                if max(abs(grid.unflat(path[i]).ix - here.ix),
+                       abs(grid.unflat(path[i]).iy - here.iy)) <= LOCATE_CELLS]
+        if not near:
+            return None
+        if path[near[-1]] == start:
+            return near[-1]
+        ends = np.array([grid.centre(path[i]) for i in near])
+        ok = walkable_lines(grid, grid.passable_edges(self.keys), grid.centre(start), ends)
+        reachable = [i for i, good in zip(near, ok) if good or path[i] == start]
+        return reachable[-1] if reachable else None
 
     def reaches(self, start: int) -> bool:
-        if self.field.backward:
+        if self.path is None:
             return self.field.reached(start)
-        return start == self.source
+        return self.locate(start) is not None
 
     def cost(self, start: int) -> int:
-        """Cost units from `start` to the target."""
-        if self.field.backward:
+        """Cost units from `start` to the target (fixed routes: from the path cell it is at)."""
+        if self.path is None:
             return int(self.field.dist[start])
-        return int(self.field.dist[self.goal_cell])
+        i = self.locate(start)
+        return int(self.field.dist[self.path[-1]] - self.field.dist[self.path[i or 0]])
 
     def cells_ahead(self, start: int, offsets: np.ndarray, max_cells: int) -> list[int]:
-        """The route's cells from `start` toward the target (at most `max_cells`)."""
-        if self.field.backward:
+        """The route's cells from `start` (fixed routes: from the path cell it is at) toward the
+        target, at most `max_cells`."""
+        if self.path is None:
             return path_from(self.field, start, offsets, max_cells)
-        return path_to(self.field, self.goal_cell, offsets)[:max_cells]
+        i = self.locate(start)
+        if i is None:
+            return []
+        self._last = i
+        return self.path[i:i + max_cells]
 
 
 @dataclass
@@ -76,6 +109,7 @@ class Router:
     _cache: "OrderedDict[tuple, Route]" = field(default_factory=OrderedDict)
     searches: int = 0  # how many wavefronts were run (for the benchmark and the tests)
     last_reached: int = 0  # cells reached by the last `nearest` search that found nothing
+    repairs: int = 0  # how many cached fields were repaired instead of searched again
 
     def forget(self) -> None:
         self._cache.clear()
@@ -93,14 +127,33 @@ class Router:
         if target.cells.size == 0:
             return None
         edges = self.grid.passable_edges(keys)
-        self.searches += 1
-        result = backward_field(edges, self.grid.offsets, target.cells,
-                                self.grid.edge_cost.reshape(8, -1), until=start, margin=self.margin)
-        route = Route(target, result, self.grid.version, keys, complete=not result.reached(start))
+        result = self._repaired(cached, edges, start)
+        if result is None:
+            self.searches += 1
+            result = backward_field(edges, self.grid.offsets, target.cells,
+                                    self.grid.edge_cost.reshape(8, -1), until=start,
+                                    margin=self.margin)
+        route = Route(target, result, self.grid.version, keys, complete=not result.limited)
         self._cache[cache_key] = route
         while len(self._cache) > CACHE_SIZE:
             self._cache.popitem(last=False)
         return route if route.reaches(start) else None
+
+    def _repaired(self, cached: Route | None, edges: np.ndarray, start: int) -> Field | None:
+        """The cached field repaired, when the grid has only tightened since it was searched (a
+        learned block, a floor risen into a wall) and the pilot's route did not lengthen by more
+        than the margin; None: search again."""
+        if cached is None or cached.path is not None or self.grid.loosened_at > cached.version:
+            return None
+        if not cached.field.reached(start) or not edges[:, cached.target.cells].any():
+            return None
+        self.repairs += 1
+        field = repair_backward(cached.field, edges, self.grid.offsets,
+                                self.grid.edge_cost.reshape(8, -1), until=start,
+                                margin=self.margin // REPAIR_MARGIN_DIVISOR)
+        if not field.reached(start) or field.dist[start] > cached.field.dist[start] + self.margin:
+            return None
+        return field
 
     def nearest(self, start: int, goal: np.ndarray, keys: int) -> tuple[int, int, Field] | None:
         """The goal cell (flat bool mask) cheapest to reach from `start`, its cost and the forward
@@ -114,10 +167,12 @@ class Router:
             return None
         return result.stopped_at, int(result.dist[result.stopped_at]), result
 
-    def forward_route(self, target: Target, start: int, found: Field, keys: int) -> Route:
-        """A route along the forward field `found` from `start` to the target's first cell."""
-        return Route(target, found, self.grid.version, keys, complete=False,
-                     goal_cell=int(target.cells[0]), source=start)
+    def fixed_route(self, target: Target, start: int, found: Field, keys: int) -> Route:
+        """The route along the forward field `found` from `start` to the target's first cell, kept
+        as a fixed path (no second search), valid while the pilot stays on it."""
+        path = path_to(found, int(target.cells[0]), self.grid.offsets)
+        return Route(target, found, self.grid.version, keys, complete=False, path=path,
+                     grid=self.grid)
 
     def path(self, route: Route, start: int, max_cells: int) -> list[int]:
         return route.cells_ahead(start, self.grid.offsets, max_cells)

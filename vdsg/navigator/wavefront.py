@@ -29,6 +29,7 @@ class Field:
     step: np.ndarray  # direction index 0..7 (meaningless where dist is 0 or INF)
     backward: bool
     stopped_at: int | None = None  # the cell that ended an early-stopping search
+    limited: bool = False  # stopped at `until` plus the margin, so cells beyond are unknown
 
     def reached(self, index: int) -> bool:
         return bool(self.dist[index] < INF)
@@ -54,27 +55,86 @@ def forward_field(edges: np.ndarray, offsets: np.ndarray, source: int,
                    until=None, margin=0)
 
 
+def repair_backward(old: Field, edges: np.ndarray, offsets: np.ndarray, costs: np.ndarray | None,
+                    until: int | None = None, margin: int = 0) -> Field:
+    """A backward field brought up to date after edges were only removed or made dearer.
+
+    Such changes can only lengthen routes, so a cell whose old route still exists at the same
+    cost keeps its value; only the cells whose route ran through a changed edge (the subtree of the
+    field's route tree above it, found by pointer doubling) are searched again, from the unchanged
+    cells around them. With `until`, as for `backward_field`.
+    """
+    n = edges.shape[1]
+    costs = _costs(costs, n)
+    reached = old.dist < INF
+    moving = np.flatnonzero(reached & (old.dist > 0))
+    step = old.step[moving].astype(np.int64)
+    onward = moving + offsets[step]
+    still = edges[step, moving] & (old.dist[moving] == costs[step, moving] + old.dist[onward])
+    if still.all():
+        return old
+    # On the moving cells only (compact indices; index k stands for "a source"): a cell is
+    # affected when some cell on its route is. Pointer doubling: after round r, hit[i] says
+    # whether any of the first 2^r cells of i's route is affected.
+    k = moving.size
+    compact = np.full(n, k, dtype=np.int64)
+    compact[moving] = np.arange(k)
+    jump = np.append(compact[onward], k)
+    hit = np.append(~still, False)
+    while True:
+        further = jump[jump]
+        hit |= hit[jump]
+        if np.array_equal(further, jump):
+            break
+        jump = further
+    affected = np.zeros(n, dtype=bool)
+    affected[moving[hit[:k]]] = True
+    state = np.where(reached & ~affected, old.dist * 8 + old.step, INF * 8 + 7).astype(np.int64)
+    lost = np.flatnonzero(affected)
+    succ = lost[None, :] + offsets[:, None]
+    inside = (succ >= 0) & (succ < n)
+    succ = np.where(inside, succ, 0)
+    seeding = edges[np.arange(8)[:, None], lost[None, :]] & inside & reached[succ] & ~affected[succ]
+    seeds = np.unique(succ[seeding])
+    buckets: dict[int, list[np.ndarray]] = {}
+    seed_cost = state[seeds] >> 3
+    for value in np.unique(seed_cost):
+        buckets[int(value)] = [seeds[seed_cost == value]]
+    start = int(seed_cost.min()) if seeds.size else 0
+    return _run(edges, offsets, costs, True, state, buckets, start, None, until, margin)
+
+
+def _costs(costs, n) -> np.ndarray:
+    if costs is None:
+        return np.broadcast_to(np.array(BASE_COST, dtype=np.int64)[:, None], (8, n))
+    return costs
+
+
 def _search(edges, offsets, sources, costs, backward, goal, until, margin) -> Field:
     n = edges.shape[1]
-    flat_edges = edges.reshape(-1)  # edge (d, c) at d * n + c
-    if costs is None:
-        costs = np.broadcast_to(np.array(BASE_COST, dtype=np.int64)[:, None], (8, n))
-    flat_costs = np.ascontiguousarray(costs, dtype=np.int64).reshape(-1)
-    row_start = (np.arange(8, dtype=np.int64) * n)[:, None]
-    shift = offsets[:, None]
     # One int64 per cell: cost * 8 + direction, so a single minimum settles both at once.
     state = np.full(n, INF * 8 + 7, dtype=np.int64)
     sources = np.unique(np.asarray(sources, dtype=np.int64))
     state[sources] = 7  # cost 0; the direction of a source is meaningless
-    buckets: dict[int, list[np.ndarray]] = {0: [sources]}
+    return _run(edges, offsets, _costs(costs, n), backward, state, {0: [sources]}, 0, goal, until,
+                margin)
+
+
+def _run(edges, offsets, costs, backward, state, buckets, value, goal, until, margin) -> Field:
+    """The bucket loop, from `value`, over `state` (cost * 8 + direction per cell)."""
+    n = edges.shape[1]
+    flat_edges = edges.reshape(-1)  # edge (d, c) at d * n + c
+    flat_costs = np.ascontiguousarray(costs, dtype=np.int64).reshape(-1)
+    row_start = (np.arange(8, dtype=np.int64) * n)[:, None]
+    shift = offsets[:, None]
     stamp = np.zeros(n, dtype=np.int64)
-    value, stopped_at, limit = 0, None, None
+    stopped_at, limit = None, None
     while buckets:
         chunks = []
         for v in range(value, value + WINDOW):
             chunks.extend(buckets.pop(v, ()))
         if not chunks:
-            value += WINDOW
+            value = min(buckets) if buckets else value + WINDOW
             continue
         if limit is not None and value > limit:
             break
@@ -97,7 +157,7 @@ def _search(edges, offsets, sources, costs, backward, goal, until, margin) -> Fi
         value += WINDOW
     dist = state >> 3
     return Field(dist=np.where(dist >= INF, INF, dist), step=(state & 7).astype(np.int8),
-                 backward=backward, stopped_at=stopped_at)
+                 backward=backward, stopped_at=stopped_at, limited=limit is not None)
 
 
 def _relax(front, backward, flat_edges, flat_costs, row_start, shift, n, state, buckets) -> None:

@@ -1,0 +1,67 @@
+"""Exploring: the nearest unvisited cell by a forward wavefront, then coverage laps.
+
+The path found is kept as a fixed route while the pilot follows it, the cell stays unvisited and
+its patience lasts, so a far target costs one search, not one per decision. When no unvisited cell
+is reachable a new lap begins, unless the pilot's start cell reaches so little of the level that
+it must be a misplaced start (a cell on the wrong side of a ledge edge).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from vdsg.navigator.coverage import Coverage
+from vdsg.navigator.grid import Grid
+from vdsg.navigator.route import Choice, Route, Router, Target
+
+EXPLORE_PATIENCE = 60  # decisions to reach an unvisited target before counting it as seen
+POCKET_CELLS = 64  # a start reaching fewer cells than this is a misplaced start, not a level
+
+
+class Explorer:
+    """The exploration target of one episode."""
+
+    def __init__(self, grid: Grid, router: Router, coverage: Coverage):
+        self.grid, self.router, self.coverage = grid, router, coverage
+        self._current: tuple[Route, int] | None = None  # the route and the decision it was chosen
+
+    def forget(self) -> None:
+        self._current = None
+
+    def choose(self, start: int, keys: int, decision: int) -> Choice | None:
+        kept = self._keep(start, keys, decision)
+        if kept is not None:
+            return kept
+        open_cells = self.grid.open_cells(keys)
+        for attempt in range(2):
+            found = self.router.nearest(start, self.coverage.unvisited(open_cells), keys)
+            if found is not None:
+                cell, _cost, field = found
+                kind = "unvisited" if self.coverage.lap == 1 else "coverage"
+                target = Target(kind, ("lap", self.coverage.lap), np.array([cell]),
+                                "the nearest unvisited area", self.grid.centre(cell))
+                route = self.router.fixed_route(target, start, field, keys)
+                self._current = (route, decision)
+                return Choice(target, route)
+            if attempt == 0 and self.router.last_reached >= POCKET_CELLS:
+                here = self.grid.unflat(start)
+                self.coverage.new_lap(here.ix, here.iy)
+            else:
+                return None
+        return None
+
+    def _keep(self, start: int, keys: int, decision: int) -> Choice | None:
+        if self._current is None:
+            return None
+        route, since = self._current
+        cell = int(route.target.cells[0])
+        visited = bool(self.coverage.visited.reshape(-1)[cell])
+        fresh = route.version == self.grid.version and route.keys == keys
+        patient = decision - since < EXPLORE_PATIENCE
+        if fresh and not visited and patient and route.reaches(start):
+            return Choice(route.target, route)
+        if not visited and not patient:  # not reached in time: count it as seen and move on
+            c = self.grid.unflat(cell)
+            self.coverage.visit(c.ix, c.iy)
+        self._current = None
+        return None
