@@ -1,0 +1,241 @@
+"""The bench's rows, its summary and how both are printed: pure functions, rows in, text out.
+
+A row is one episode, made from the summary line the referee wrote (or from the error that kept the
+episode from finishing). Nothing here runs an engine, so the table and the summary are tested on
+synthetic rows.
+"""
+
+from __future__ import annotations
+
+import statistics
+from collections import Counter
+from dataclasses import asdict, dataclass, field
+from typing import Any, Mapping, Sequence
+
+from vdsg.engines.base import Outcome
+
+CLEARED = Outcome.EXIT_REACHED.value
+ENGINE_FAILED = Outcome.ENGINE_FAILED.value
+NO_HIT = "no damage recorded"  # died, yet the ledger holds no hit (a crusher, telefrag, or a bug)
+
+
+@dataclass(frozen=True)
+class Death:
+    """Why an episode died, from the summary's death block: its last hit and the goal at the time."""
+
+    source: str  # attributed source type, "unattributed", or NO_HIT
+    distance_m: float | None
+    in_view: bool | None
+    goal: str | None
+    sentence: str = ""
+
+    def cause(self) -> str:
+        parts = [self.source]
+        if self.distance_m is not None:
+            parts.append(f"{self.distance_m:.1f} m")
+        if self.in_view is not None and self.source not in ("unattributed", NO_HIT):
+            parts.append("in view" if self.in_view else "not in view")
+        text = ", ".join(parts)
+        return f"{text}, during {self.goal}" if self.goal else text
+
+
+@dataclass(frozen=True)
+class Row:
+    """One episode of a bench. Counters are None when the episode never produced a summary."""
+
+    seed: int
+    outcome: str
+    game_time_s: float | None = None
+    decisions: int | None = None
+    kills_map: float | None = None
+    damage_dealt: float | None = None
+    damage_taken: float | None = None
+    shots_on_target: float | None = None
+    health_end: float | None = None
+    damage_by_source: dict[str, float] = field(default_factory=dict)
+    death: Death | None = None
+    error: str | None = None
+    record: str | None = None
+    audit_passed: bool | None = None  # None: there was no record to audit
+    audit: str | None = None
+    wall_s: float | None = None
+
+    @property
+    def cleared(self) -> bool:
+        return self.outcome == CLEARED
+
+    def to_json(self) -> dict[str, Any]:
+        body = asdict(self)
+        body["cleared"] = self.cleared
+        return body
+
+
+def death_from_summary(summary: Mapping[str, Any]) -> Death | None:
+    """The death block of a referee summary as a Death; None when the episode did not die."""
+    if summary.get("outcome") != Outcome.DIED.value:
+        return None
+    block = summary.get("death") or {}
+    last = block.get("last_hit") or {}
+    return Death(
+        source=last.get("source", NO_HIT),
+        distance_m=last.get("distance_m"),
+        in_view=last.get("in_view"),
+        goal=block.get("goal_at_death", last.get("goal")),
+        sentence=block.get("sentence", ""),
+    )
+
+
+def row_from_summary(seed: int, summary: Mapping[str, Any], **extra: Any) -> Row:
+    """A row from the summary line the referee returned (and wrote as the record's last line)."""
+    record = extra.pop("record", None) or summary.get("record")
+    by_source = {name: float(entry.get("damage", 0.0)) for name, entry in (summary.get("damage_by_source") or {}).items()}
+    return Row(
+        seed=seed,
+        outcome=str(summary.get("outcome")),
+        game_time_s=summary.get("game_time_s"),
+        decisions=summary.get("decisions"),
+        kills_map=summary.get("kills_map"),
+        damage_dealt=summary.get("damage_dealt"),
+        damage_taken=summary.get("damage_taken"),
+        shots_on_target=summary.get("shots_on_target"),
+        health_end=summary.get("health_end"),
+        damage_by_source=by_source,
+        death=death_from_summary(summary),
+        error=summary.get("error"),
+        record=record,
+        **extra,
+    )
+
+
+def failed_row(seed: int, error: str, **extra: Any) -> Row:
+    """An episode whose worker could not finish it: never a lost row."""
+    return Row(seed=seed, outcome=ENGINE_FAILED, error=error, **extra)
+
+
+# --- the summary ---------------------------------------------------------------------------------
+
+
+def summarise(rows: Sequence[Row], requested: int | None = None) -> dict[str, Any]:
+    """Clear rate, median game times, outcomes, deaths by attributed source, audit results."""
+    ran = [r for r in rows if r.game_time_s is not None]
+    cleared = [r for r in rows if r.cleared]
+    deaths = Counter(r.death.source for r in rows if r.death is not None)
+    damage: Counter[str] = Counter()
+    for r in rows:
+        damage.update(r.damage_by_source)
+    audited = [r for r in rows if r.audit_passed is not None]
+    return {
+        "episodes": len(rows),
+        "requested": len(rows) if requested is None else requested,
+        "cleared": len(cleared),
+        "clear_rate": len(cleared) / len(rows) if rows else None,
+        "median_game_time_cleared_s": _median(r.game_time_s for r in cleared),
+        "median_game_time_all_s": _median(r.game_time_s for r in ran),
+        "outcomes": dict(Counter(r.outcome for r in rows).most_common()),
+        "deaths_by_source": dict(deaths.most_common()),
+        "damage_taken_by_source": {k: round(v, 1) for k, v in damage.most_common()},
+        "audited": len(audited),
+        "audit_failed_seeds": [r.seed for r in audited if not r.audit_passed],
+        "engine_failed_seeds": [r.seed for r in rows if r.outcome == ENGINE_FAILED],
+    }
+
+
+def _median(values) -> float | None:
+    values = [v for v in values if v is not None]
+    return round(statistics.median(values), 2) if values else None
+
+
+# --- text ----------------------------------------------------------------------------------------
+
+COLUMNS = ("seed", "outcome", "game s", "kills (map)", "dealt", "taken", "on target", "audit", "cause of death / error")
+RIGHT = {"seed", "game s", "kills (map)", "dealt", "taken", "on target"}
+
+
+def format_table(rows: Sequence[Row]) -> str:
+    """One line per episode, in seed order, under a header; columns sized to their contents."""
+    cells = [COLUMNS] + [_cells(r) for r in sorted(rows, key=lambda r: r.seed)]
+    widths = [max(len(line[i]) for line in cells) for i in range(len(COLUMNS))]
+    out = []
+    for line in cells:
+        parts = [c.rjust(w) if name in RIGHT else c.ljust(w) for c, w, name in zip(line, widths, COLUMNS)]
+        out.append("  ".join(parts).rstrip())
+    out.insert(1, "  ".join("-" * w for w in widths))
+    return "\n".join(out)
+
+
+def _cells(r: Row) -> tuple[str, ...]:
+    return (
+        str(r.seed), r.outcome, _number(r.game_time_s, 1), _number(r.kills_map), _number(r.damage_dealt),
+        _number(r.damage_taken), _number(r.shots_on_target), _audit_cell(r), _why(r),
+    )
+
+
+def _number(value: float | None, digits: int = 0) -> str:
+    return "—" if value is None else f"{value:.{digits}f}"
+
+
+def _audit_cell(r: Row) -> str:
+    if r.audit_passed is None:
+        return "—"
+    return "passed" if r.audit_passed else "FAILED"
+
+
+def _why(r: Row) -> str:
+    if r.death is not None:
+        return r.death.cause()
+    if r.outcome == CLEARED:
+        return ""
+    return r.error or ""
+
+
+def format_summary(summary: Mapping[str, Any]) -> str:
+    """The summary under the table, in sentences."""
+    n, k = summary["episodes"], summary["cleared"]
+    rate = "" if not n else f" ({100 * k / n:.0f}%)"
+    lines = [f"cleared {k}/{n}{rate}"]
+    if summary["requested"] != n:
+        lines[0] += f" — only {n} of the {summary['requested']} episodes asked for reported"
+    lines.append(
+        f"median game time: {_seconds(summary['median_game_time_cleared_s'])} over the cleared runs, "
+        f"{_seconds(summary['median_game_time_all_s'])} over all that ran"
+    )
+    lines.append("outcomes: " + (", ".join(f"{c} {o}" for o, c in summary["outcomes"].items()) or "none"))
+    deaths = summary["deaths_by_source"]
+    lines.append("deaths by attributed source: " + (", ".join(f"{s} {c}" for s, c in deaths.items()) or "none"))
+    taken = summary["damage_taken_by_source"]
+    if taken:
+        lines.append("damage taken by attributed source: " + ", ".join(f"{s} {v:.0f}" for s, v in taken.items()))
+    failed = summary["audit_failed_seeds"]
+    verdict = f"{summary['audited'] - len(failed)}/{summary['audited']} records passed"
+    lines.append(f"audit: {verdict}" + (f"; FAILED: seeds {_seeds(failed)}" if failed else ""))
+    if summary["engine_failed_seeds"]:
+        lines.append(f"engine failed: seeds {_seeds(summary['engine_failed_seeds'])}")
+    return "\n".join(lines)
+
+
+def _seconds(value: float | None) -> str:
+    return "—" if value is None else f"{value:.1f} s"
+
+
+def _seeds(seeds: Sequence[int]) -> str:
+    return ", ".join(str(s) for s in seeds)
+
+
+def progress_line(done: int, total: int, row: Row) -> str:
+    """`[3/10] seed 3: exit reached in 142.1 s` — one line per finished episode."""
+    if row.game_time_s is None:
+        text = f"{row.outcome}: {row.error}" if row.error else row.outcome
+    else:
+        text = f"{row.outcome} {'in' if row.cleared else 'after'} {row.game_time_s:.1f} s"
+        if row.death is not None:
+            text += f" ({row.death.cause()})"
+        elif row.error and not row.cleared:
+            text += f" ({row.error})"
+    if row.audit_passed is False:
+        text += f"; audit {row.audit}"
+    return f"[{done}/{total}] seed {row.seed}: {text}"
+
+
+def report_json(rows: Sequence[Row], summary: Mapping[str, Any], meta: Mapping[str, Any]) -> dict[str, Any]:
+    """The one JSON object `--json` prints: what ran, a row per episode, the summary."""
+    return {**meta, "rows": [r.to_json() for r in sorted(rows, key=lambda r: r.seed)], "summary": dict(summary)}

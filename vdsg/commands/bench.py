@@ -1,0 +1,147 @@
+"""`vdsg bench`: many seeds in parallel worker processes, every record audited, a table of outcomes.
+
+Exit 0 when every episode ran to an outcome of its own (exit reached, died or timed out) and every
+record passed the audit; 1 when a record failed the audit or an episode was interrupted by its
+actor; 3 when an engine failed; 130 on Ctrl-C (after printing the rows finished so far).
+"""
+
+from __future__ import annotations
+
+import argparse
+import io
+import json
+import os
+import sys
+import time
+from pathlib import Path
+
+from vdsg.bench.runner import episodes_for, run_bench
+from vdsg.bench.table import ENGINE_FAILED, format_summary, format_table, progress_line, report_json, summarise
+from vdsg.commands.play import add_engine_arguments, config_from
+from vdsg.console import Console
+from vdsg.engines.base import Outcome
+from vdsg.errors import IntakeError, VdsgError
+from vdsg.orders_desk import Desk
+from vdsg.session import RunConfig, build_run
+
+NAME = "bench"
+HELP = "play many seeds in parallel; audit every record; a table of outcomes, deaths and a summary"
+
+RAN = {Outcome.EXIT_REACHED.value, Outcome.DIED.value, Outcome.TIMED_OUT.value}
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    add_engine_arguments(parser)
+    parser.add_argument("--seeds", type=int, default=10, metavar="N", help="how many episodes (default 10)")
+    parser.add_argument("--seed-base", type=int, default=1, metavar="S", help="the first seed; seeds are S..S+N-1 (default 1)")
+    parser.add_argument("--workers", type=int, metavar="N", help="worker processes (default: one per core)")
+    parser.add_argument("--out", metavar="DIR", help="where the records go (default runs/bench-<timestamp>/)")
+    parser.add_argument("--json", action="store_true", help="print one JSON object with a row per episode and the summary")
+
+
+def run(args: argparse.Namespace) -> int:
+    _check_arguments(args)
+    config = config_from(args, seed=args.seed_base)
+    _check_orders(config)
+    out_dir = _out_dir(args.out)
+    seeds = list(range(args.seed_base, args.seed_base + args.seeds))
+    episodes = episodes_for(config, seeds, out_dir)
+    _refuse_existing(episodes, out_dir)
+    _preflight(config)
+    _make_dir(out_dir)
+    workers = min(args.workers or os.cpu_count() or 1, len(episodes))
+    print(f"bench: {len(episodes)} episodes on {workers} worker(s), records in {out_dir}/", file=sys.stderr, flush=True)
+
+    done = 0
+
+    def progress(row) -> None:
+        nonlocal done
+        done += 1
+        print(progress_line(done, len(episodes), row), file=sys.stderr, flush=True)
+
+    started = time.perf_counter()
+    result = run_bench(episodes, workers=workers, on_row=progress)
+    summary = summarise(result.rows, requested=result.requested)
+    meta = {
+        "config": {k: v for k, v in config.to_json().items() if k != "seed"},
+        "seeds": seeds, "workers": workers, "out": str(out_dir), "interrupted": result.interrupted,
+        "wall_s": round(time.perf_counter() - started, 1),
+    }
+    report = report_json(result.rows, summary, meta)
+    _save(out_dir / "bench.json", report)
+    if args.json:
+        print(json.dumps(report))
+    else:
+        print(format_table(result.rows))
+        print()
+        print(format_summary(summary))
+        print(f"records: {out_dir}/ (table and summary as JSON: {out_dir / 'bench.json'})")
+    return _exit_code(result.rows, result.interrupted, result.requested)
+
+
+def _check_arguments(args: argparse.Namespace) -> None:
+    if args.seeds < 1:
+        raise VdsgError(f"--seeds must be at least 1, not `{args.seeds}`")
+    if args.seed_base < 0:
+        raise VdsgError(f"--seed-base must not be negative, not `{args.seed_base}`")
+    if args.workers is not None and args.workers < 1:
+        raise VdsgError(f"--workers must be at least 1, not `{args.workers}`")
+    if not args.timeout > 0:
+        raise VdsgError(f"--timeout must be positive, not `{args.timeout:g}`")
+
+
+def _check_orders(config: RunConfig) -> None:
+    """Every order must be accepted at intake: a bench must not quietly run without its order."""
+    desk = Desk()
+    for text in config.orders:
+        for event in desk.take(text):
+            if event.verdict == "refused":
+                raise IntakeError(f"order `{text}` refused: {event.detail}")
+
+
+def _preflight(config: RunConfig) -> None:
+    """Build the run once here, so a bad WAD, map, skill or resolution is one line and exit 2,
+    not the same failure in every worker."""
+    built = build_run(config, record_path=None, console=Console("quiet", io.StringIO()))
+    built.engine.close()
+
+
+def _out_dir(out: str | None) -> Path:
+    if out is not None:
+        return Path(out)
+    stamp = time.strftime("%Y%m%d-%H%M%S")
+    base, suffix = Path("runs") / f"bench-{stamp}", 0
+    while base.exists():
+        suffix += 1
+        base = Path("runs") / f"bench-{stamp}-{suffix}"
+    return base
+
+
+def _refuse_existing(episodes, out_dir: Path) -> None:
+    for path in [Path(e.record_path) for e in episodes] + [out_dir / "bench.json"]:
+        if path.exists():
+            raise VdsgError(f"`{path}` already exists; choose another --out")
+
+
+def _make_dir(out_dir: Path) -> None:
+    try:
+        out_dir.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise VdsgError(f"cannot write records in `{out_dir}`: {exc.strerror or exc}") from None
+
+
+def _save(path: Path, report: dict) -> None:
+    try:
+        path.write_text(json.dumps(report, indent=1) + "\n")
+    except OSError as exc:
+        print(f"vdsg: could not save `{path}`: {exc.strerror or exc}", file=sys.stderr)
+
+
+def _exit_code(rows, interrupted: bool, requested: int) -> int:
+    if interrupted:
+        return 130
+    if any(r.outcome == ENGINE_FAILED for r in rows):
+        return 3
+    if len(rows) < requested or any(r.outcome not in RAN or r.audit_passed is not True for r in rows):
+        return 1
+    return 0
