@@ -164,3 +164,43 @@ def test_a_bad_key_name_is_refused():
 
     with pytest.raises(WadError, match="`green` is not a key colour"):
         two_rooms().key_taken("green")
+
+
+def test_at_the_exit_switch_it_faces_it_and_uses_it():
+    nav = two_rooms()
+    place = nav.exit_check.stand[0]
+    x, y = nav.grid.centre(place.cells[0])
+    plan = nav.plan(x, y, place.facing_deg)
+    assert plan.target_kind == "exit" and plan.reason == "at the exit switch: using it"
+    assert plan.waypoint == (512.0, 128.0) and plan.use_now
+    assert abs(nav.plan(x, y, 90.0).heading_error_deg + 90.0) < 20  # turn clockwise to face east
+
+
+def test_a_key_seen_vanishing_beside_the_pilot_is_taken():
+    from vdsg.navigator.doors import KeyWitness
+
+    witness = KeyWitness(beside=40.0)
+    assert witness.observe([("blue", 100.0, 100.0)], 400.0, 400.0) == []
+    assert witness.observe([], 400.0, 400.0) == []  # vanished far away: out of sight, not taken
+    witness.observe([("red", 100.0, 100.0)], 300.0, 300.0)
+    assert witness.observe([], 110.0, 95.0) == ["red"] and witness.taken == {"red"}
+
+
+def test_a_solid_thing_blocks_its_cells():
+    lamp = 2028  # a floor lamp, radius 16
+    open_room = Navigator(build_map([Room(0, 0, 256, 256)], start=(48, 48)), skill=3)
+    with_lamp = Navigator(build_map([Room(0, 0, 256, 256)], things=((lamp, 128, 128),),
+                                    start=(48, 48)), skill=3)
+    c = with_lamp.grid.cell_of(128, 128)
+    assert open_room.grid.free[c.iy, c.ix] and not with_lamp.grid.free[c.iy, c.ix]
+
+
+def test_a_door_opened_by_a_remote_switch_is_not_planned_through_while_closed():
+    rooms = [Room(0, 0, 256, 256), Room(256, 96, 272, 160, ceiling=0, tag=7), Room(272, 0, 528, 256)]
+    specials = (Special(0, 96, 0, 160, 103, tag=7, front=0), Special(528, 112, 528, 144, EXIT, front=2))
+    nav = Navigator(build_map(rooms, specials, start=(48, 48)), skill=3)
+    door = nav.features.doors[1]
+    assert door.opened_by == "switch" and not door.assumed_passable
+    assert not nav.exit_check.reachable_without_keys
+    nav.update_heights([(1, 0.0, 124.0)])  # someone pressed the switch: now it is open
+    assert nav.plan(48, 48, 0.0).target_kind == "exit"

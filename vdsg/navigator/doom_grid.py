@@ -26,7 +26,7 @@ import numpy as np
 
 from vdsg.navigator.doors import Features
 from vdsg.navigator.geometry import points_near_segments, scanline_crossings
-from vdsg.navigator.grid import BASE_COST, DIRECTIONS, KEY_BITS, Body, Cell, Grid
+from vdsg.navigator.grid import BASE_COST, DIRECTIONS, KEY_BITS, Body, Grid
 from vdsg.navigator.wad import DoomMap
 
 # DOOM's player (vizdoom.pk3 DoomPlayer and the vanilla movement code; doom-facts §2).
@@ -350,6 +350,3 @@ def _empty_grid(doom_map: DoomMap, cell: float) -> Grid:
     ny = int(math.ceil((y1 - oy) / cell)) + PAD_CELLS
     return Grid((ox, oy), cell, (ny, nx))
 
-
-def cell_list(grid: Grid, flat: Iterable[int]) -> list[Cell]:
-    return [grid.unflat(int(i)) for i in flat]
