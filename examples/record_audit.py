@@ -85,7 +85,8 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--engine", choices=("doom", "fake"), default="doom")
     parser.add_argument("--timeout", type=float, default=12.0, metavar="SECONDS", help="game time (default 12)")
-    parser.add_argument("--record", metavar="PATH", help="where to write the record (default runs/<timestamp>/record.jsonl)")
+    parser.add_argument("--record", metavar="PATH",
+                        help="where to write the record (default runs/<timestamp>/record.jsonl)")
     args = parser.parse_args(argv)
 
     path = Path(args.record) if args.record else default_path()

@@ -39,6 +39,8 @@ APP_ID = "vdsg"
 JPEG_QUALITY = 75
 TRAIL_POINTS = 2048  # at most this many trail points are kept; past it, every other one is dropped
 
+Segment = tuple[tuple[float, float], tuple[float, float], bool]  # (v1, v2, blocks): one map line
+
 WALL = (200, 200, 200)
 STEP = (90, 90, 90)
 PILOT = (80, 160, 255)
@@ -50,8 +52,8 @@ PICKUP = (70, 210, 90)
 class RerunLog:
     """One .rrd file for one run. Call `on_decision` per decision (it is a Referee hook), then `close`."""
 
-    def __init__(self, path: Path, units: Units, *, walls: Sequence[tuple[tuple[float, float], tuple[float, float], bool]] = (),
-                 route=None, recording_id: str | None = None) -> None:
+    def __init__(self, path: Path, units: Units, *, walls: Sequence[Segment] = (), route=None,
+                 recording_id: str | None = None) -> None:
         """`walls`: (v1, v2, blocks) per map line; `route`: an object whose `last_plan.path` is the route ahead."""
         import rerun as rr
 
@@ -185,7 +187,7 @@ class RerunLog:
             if name in obs.counters:
                 rec.log(f"damage/{name.removeprefix('damage_')}", rr.Scalars(float(obs.counters[name])))
 
-    def _log_walls(self, walls) -> None:
+    def _log_walls(self, walls: Sequence[Segment]) -> None:
         rr = self._rr
         for name, blocks, colour in (("map/walls", True, WALL), ("map/steps", False, STEP)):
             strips = [[_flip(*v1), _flip(*v2)] for v1, v2, b in walls if b == blocks]
@@ -253,7 +255,7 @@ def _blueprint():
     )
 
 
-def map_walls(navigator) -> list[tuple[tuple[float, float], tuple[float, float], bool]]:
+def map_walls(navigator) -> list[Segment]:
     """The DOOM navigator's map lines as (v1, v2, blocks): one-sided or impassable lines block."""
     return [(ln.v1, ln.v2, (not ln.two_sided) or ln.impassable) for ln in navigator.map.linedefs]
 

@@ -96,7 +96,8 @@ def test_unparseable_order_is_refused_with_its_column_and_the_game_plays_on(tmp_
 def test_a_good_short_run_exits_0_and_its_record_passes_the_audit(tmp_path):
     """The same command line without the bad input works: the refusals above are about the input."""
     record = tmp_path / "record.jsonl"
-    played = vdsg_cli("play", "--order", "hold fire", "--timeout", "1", "--quiet", "--record", str(record), cwd=tmp_path)
+    played = vdsg_cli("play", "--order", "hold fire", "--timeout", "1", "--quiet", "--record", str(record),
+                      cwd=tmp_path)
     assert played.returncode == 0 and played.stderr == "", played.stderr
     audited = vdsg_cli("audit", str(record), cwd=tmp_path)
     assert audited.returncode == 0 and "passed" in audited.stdout

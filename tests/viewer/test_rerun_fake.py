@@ -83,7 +83,9 @@ def test_scalars_and_words_match_the_record(recorded):
         said.append(f"{r['goal']}: {r['reason']}" + (f"; {where}" if where else ""))
     assert goals == said
     pages = [t[0] for t in component(entities["/decision"], "TextDocument:text")]
-    assert all(f"**decision {r['n']}** — {r['goal']}" in p and "`hold fire` in force" in p for r, p in zip(rows, pages))
+    assert len(pages) == len(rows)
+    for r, page in zip(rows, pages):
+        assert f"**decision {r['n']}** — {r['goal']}" in page and "`hold fire` in force" in page
     assert component(entities["/log/orders"], "TextLog:text") == [["`hold fire` in force"]]  # said once
     assert component(entities["/log/summary"], "TextLog:text")[0][0].startswith(summary["outcome"])
 
