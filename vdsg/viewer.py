@@ -92,22 +92,30 @@ class RerunLog:
             self._log_decision(obs, facts, line)
             self.decisions += 1
         except Exception as exc:  # a viewer must not end a run: anything it raises stops only the viewer
-            self.failed = f"{type(exc).__name__}: {exc}"
-            print(f"vdsg: the Rerun recording `{self.path}` stopped at decision {line.get('n')}: {self.failed}",
-                  file=sys.stderr)
+            self._stop(f"at decision {line.get('n')}", exc)
 
     def finish(self, summary: Mapping[str, Any] | None = None) -> None:
         """Log the run's summary (if given), flush and close the file. Calling it again does nothing."""
         if self._rec is None:
             return
         rr = self._rr
-        if summary is not None and self.failed is None:
-            text = (f"{summary.get('outcome')} after {summary.get('decisions')} decisions; damage dealt "
-                    f"{summary.get('damage_dealt', 0):.0f}, taken {summary.get('damage_taken', 0):.0f}")
-            self._rec.log("log/summary", rr.TextLog(text, level=rr.TextLogLevel.INFO))
-        self._rec.flush()
-        self._rec.disconnect()
-        self._rec = None
+        rec, self._rec = self._rec, None
+        try:
+            if summary is not None and self.failed is None:
+                text = (f"{summary.get('outcome')} after {summary.get('decisions')} decisions; damage dealt "
+                        f"{summary.get('damage_dealt', 0):.0f}, taken {summary.get('damage_taken', 0):.0f}")
+                rec.log("log/summary", rr.TextLog(text, level=rr.TextLogLevel.INFO))
+            rec.flush()
+            rec.disconnect()
+        except Exception as exc:  # closing the viewer must not replace the run's own result
+            self._stop("while closing", exc)
+
+    def _stop(self, where: str, exc: Exception) -> None:
+        """Give up on the recording, saying so once on stderr; the run goes on."""
+        if self.failed is None:
+            first = (str(exc).strip().splitlines() or [""])[0]
+            self.failed = f"{type(exc).__name__}: {first}" if first else type(exc).__name__
+            print(f"vdsg: the Rerun recording `{self.path}` stopped {where}: {self.failed}", file=sys.stderr)
 
     close = finish
 
@@ -127,7 +135,7 @@ class RerunLog:
             rec.log("frame", rr.Image(np.ascontiguousarray(obs.frame), color_model="RGB").compress(JPEG_QUALITY))
         self._log_map(obs, facts)
         self._log_words(line)
-        self._log_numbers(obs, line)
+        self._log_numbers(obs)
 
     def _log_map(self, obs: Observation, facts: Facts) -> None:
         rr, rec = self._rr, self._rec
@@ -178,7 +186,7 @@ class RerunLog:
                                              level=rr.TextLogLevel.WARN))
         rec.log("decision", rr.TextDocument(decision_page(line), media_type=rr.MediaType.MARKDOWN))
 
-    def _log_numbers(self, obs: Observation, line: Mapping[str, Any]) -> None:
+    def _log_numbers(self, obs: Observation) -> None:
         rr, rec = self._rr, self._rec
         rec.log("vitals/health", rr.Scalars(float(obs.health)))
         if obs.armour is not None:
