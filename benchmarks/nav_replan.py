@@ -107,13 +107,13 @@ def main() -> int:
           f"{len(exploring.stuck_points)} stuck events")
     for clock, key in (("wall", "plan_ms"), ("CPU", "plan_cpu_ms")):
         first_of = [getattr(to_exit, key), getattr(exploring, key)]
-        walk = first_of[0][1:] + first_of[1][1:]  # the first plan of each walk builds the fields
+        walk = first_of[0][1:] + first_of[1][1:]  # the first plan of each walk reported apart
         print(f"-- {clock} clock" + (" (this thread only: what the machine's other load does not add)"
                                      if clock == "CPU" else ""))
         print(summary("plan() per decision, whole walk", walk))
         print(summary("plan() to the exit", first_of[0][1:]))
         print(summary("plan() exploring", first_of[1][1:]))
-        print(summary("first plan() (fields from scratch)", [first_of[0][0], first_of[1][0]]))
+        print(summary("first plan() of each walk", [first_of[0][0], first_of[1][0]]))
     walked = to_exit.positions + exploring.positions
     wall, cpu = replans_after_a_block(nav, to_exit.positions, args.cold)
     print("-- replanning to the exit after the stuck rule blocks two cells ahead (field repaired)")
