@@ -84,3 +84,11 @@ def test_a_later_pwad_overrides_the_map(tmp_path, iwad):
     assert overridden.player_start().angle_deg == 90.0
     # A map the PWAD lacks still comes from the IWAD.
     assert load_map(iwad, "E1M2", [str(path)]).source == iwad
+
+
+def test_a_skill_out_of_range_is_refused(iwad):
+    from vdsg.errors import EngineError
+    from vdsg.navigator import Navigator
+
+    with pytest.raises(EngineError, match="skill `7` is not between 1 and 5"):
+        Navigator.from_wad(iwad, "E1M1", skill=7)

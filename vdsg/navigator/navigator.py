@@ -13,7 +13,7 @@ from typing import Hashable, Iterable, Sequence
 
 import numpy as np
 
-from vdsg.errors import WadError
+from vdsg.errors import EngineError, WadError
 from vdsg.navigator.ahead import Ahead, look_ahead
 from vdsg.navigator.coverage import Coverage
 from vdsg.navigator.doom_grid import DoomGrid, doom_body
@@ -107,7 +107,7 @@ class Navigator:
                  body: Body | None = None) -> "Navigator":
         """Read the map from the IWAD (and PWADs, later ones overriding) and build its navigator."""
         if not 1 <= int(skill) <= 5:
-            raise WadError(f"skill `{skill}` is not between 1 and 5")
+            raise EngineError(f"skill `{skill}` is not between 1 and 5")
         return cls(load_map(iwad, map_name, pwads), int(skill), body)
 
     def reset(self) -> None:
