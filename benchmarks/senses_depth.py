@@ -1,8 +1,9 @@
-"""Measure the scale of ViZDoom's depth buffer against the known positions of the sprites in view.
+"""Measure the scale of ViZDoom's depth buffer, walls and sprites apart, at 320×240 and 640×480.
 
-A scripted walk through E1M1 (tests/senses/doom_walk.py); at every decision, each visible sprite
-gives one pair (perpendicular distance from its map position, median depth of its pixels) unless
-the buffer saturated there. A robust line fit gives depth = slope·d⊥ + intercept per resolution.
+The walk and the samples are those of `vdsg calibrate depth` (vdsg.senses.doom_calibration): walls
+seen along clean rays (the nearest line is one-sided) against their perpendicular distance, and
+sprites against their known map positions. Several seeds are pooled per resolution; the figures
+printed here are the ones vdsg.senses.doom_depth.MEASURED holds.
 
 Run from the checkout:  .venv/bin/python benchmarks/senses_depth.py [--decisions 1200] [--seeds 1 2 3]
 """
@@ -16,8 +17,11 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from tests.senses.doom_walk import walk  # noqa: E402
-from vdsg.senses.doom_depth import fit_depth, saturation, sprite_pairs  # noqa: E402
+from vdsg.commands.calibrate import collect  # noqa: E402
+from vdsg.engines.vizdoom import VizDoomEngine  # noqa: E402
+from vdsg.navigator.wad import load_map  # noqa: E402
+from vdsg.senses.doom_calibration import RayCaster  # noqa: E402
+from vdsg.senses.doom_depth import fit_depth, saturation  # noqa: E402
 
 
 def machine() -> str:
@@ -25,31 +29,25 @@ def machine() -> str:
     return next((line.split(":", 1)[1].strip() for line in out.splitlines() if line.startswith("Model name")), "unknown")
 
 
-def collect(seed: int, decisions: int, resolution: str) -> list[tuple[float, float]]:
-    pairs: list[tuple[float, float]] = []
-
-    def on_state(state, pose) -> None:
-        sprites = [(l.value, l.object_position_x, l.object_position_y) for l in state.labels]
-        pairs.extend(sprite_pairs(state.depth_buffer, state.labels_buffer, sprites, pose))
-
-    walk(seed, decisions, resolution=resolution, on_state=on_state)
-    return pairs
-
-
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--decisions", type=int, default=1200)
     parser.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3])
-    parser.add_argument("--resolutions", nargs="+", default=["320X240", "640X480"])
+    parser.add_argument("--resolutions", nargs="+", default=["320x240", "640x480"])
     args = parser.parse_args()
-    print(f"machine: {machine()}")
+    print(f"machine: {machine()}; E1M1 skill 3, {args.decisions} decisions per seed, seeds {args.seeds}")
     for resolution in args.resolutions:
-        pairs = [p for seed in args.seeds for p in collect(seed, args.decisions, resolution)]
-        d, v = zip(*pairs)
-        fit = fit_depth(d, v)
-        height = int(resolution.split("X")[1])
-        print(f"{resolution} (saturates at {saturation(height)}): " + fit.describe("sprites")
-              + f" [{len(pairs)} pairs before trimming]")
+        walls, sprites = [], []
+        with VizDoomEngine(resolution=resolution) as engine:
+            caster = RayCaster(load_map(str(engine.iwad), engine.map_name))
+            for seed in args.seeds:
+                samples = collect(engine, caster, args.decisions, seed)
+                walls += samples.walls
+                sprites += samples.sprites
+        height = int(resolution.split("x")[1])
+        print(f"{resolution} (saturates at {saturation(height)}):")
+        print("  " + fit_depth(*zip(*walls)).describe("walls"))
+        print("  " + fit_depth(*zip(*sprites)).describe("sprites"))
     return 0
 
 

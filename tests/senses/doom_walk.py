@@ -118,6 +118,13 @@ class WalkResult:
     look_ms: list[float] = field(default_factory=list)
     teach_ms: list[float] = field(default_factory=list)
     paces: list[float] = field(default_factory=list)  # clean full-run displacement per decision
+    named: list[int] = field(default_factory=list)  # per look: columns the teacher named
+    agreed: list[int] = field(default_factory=list)  # per look: of those, where the eye agreed
+
+    def agreement(self, first: int = 0, end: int | None = None) -> float:
+        """Agreement over looks [first, end): e.g. after the eye's first seconds of learning."""
+        named = sum(self.named[first:end])
+        return sum(self.agreed[first:end]) / named if named else float("nan")
 
 
 class Walker:
@@ -187,8 +194,10 @@ def walk(
             t1 = time.perf_counter()
             look = eye.look(state.screen_buffer)
             t2 = time.perf_counter()
-            eye.compare(look, lesson)
+            comparison = eye.compare(look, lesson)
             eye.learn(look, lesson)
+            result.named.append(comparison.labelled)
+            result.agreed.append(comparison.agreed)
             result.teach_ms.append(1e3 * (t1 - t0))
             result.look_ms.append(1e3 * (t2 - t1))
             forward, turn, use, attack = walker.act(lesson)

@@ -7,13 +7,14 @@ import pytest
 
 from vdsg.engines.base import Pose, Units
 from vdsg.senses.classes import Seen
-from vdsg.senses.doom_depth import DepthScale, fit_depth, saturation, scale_for, sprite_pairs
+from vdsg.senses.doom_depth import DepthScale, SurfaceScales, fit_depth, saturation, scales_for, sprite_pairs
 from vdsg.senses.labelling import NONE
 from vdsg.senses.lesson import NOT_TAUGHT
 from vdsg.senses.teacher_doom import DoomTeacher
 
 UNITS = Units("map unit", 32.0, 35.0, 4, 16.0, 90.0)
 SCALE = DepthScale(slope=0.1, intercept=0.0, height=240)  # depth 20 ⇔ 200 map units
+SCALES = SurfaceScales(SCALE, SCALE)
 
 
 @dataclass
@@ -38,7 +39,7 @@ def room(wall_depth: int = 20) -> tuple[np.ndarray, np.ndarray]:
 
 
 def teach(depth, labels, listed=(), door_along=None, status_bar_rows=0):
-    return DoomTeacher(UNITS, scale=SCALE, status_bar_rows=status_bar_rows).teach(depth, labels, listed, door_along)
+    return DoomTeacher(UNITS, scales=SCALES, status_bar_rows=status_bar_rows).teach(depth, labels, listed, door_along)
 
 
 def test_a_wall_between_ceiling_and_floor():
@@ -124,7 +125,8 @@ def test_depth_scale_converts_and_saturates_with_the_screen_height():
     assert SCALE.units_per_step == pytest.approx(10.0)
     d = SCALE.perpendicular(np.array([0, 20, 126, 127, 200]))
     assert np.allclose(d[:3], [0, 200, 1260]) and np.isnan(d[3:]).all()
-    assert scale_for(480).height == 480 and scale_for(600).height == 600
+    assert scales_for(480).walls.height == 480 and scales_for(600).sprites.height == 600
+    assert scales_for(240).walls.slope > scales_for(240).sprites.slope, "walls: fewer map units per step"
 
 
 def test_fit_depth_recovers_the_line_through_outliers():

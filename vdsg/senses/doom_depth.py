@@ -5,8 +5,8 @@ close to linear in the perpendicular distance, depth ≈ slope·d⊥ + intercept
 ⌊255·H/480⌋. `fit_depth` fits that line robustly from (d⊥, depth) pairs; `sprite_pairs` collects
 the pairs for the sprites in one state against their known positions (ViZDoom's objects list).
 
-The scales below were measured here by `benchmarks/senses_depth.py` against the positions of
-the E1M1 sprites a scripted walk saw; see that script for how, and the report for the figures.
+Walls and sprites go through slightly different lines (walls ≈ 7.14 map units per step, sprites
+≈ 7.34); the scales below were measured here by `benchmarks/senses_depth.py`.
 """
 
 from __future__ import annotations
@@ -54,20 +54,29 @@ class DepthScale:
         return np.where(np.asarray(depth) >= self.saturation, np.nan, np.maximum(d, 0.0))
 
 
-# Measured with `benchmarks/senses_depth.py` (sprites against ViZDoom's object positions; E1M1,
-# skill 3, seeds 1–3, 1 200 decisions each of the scripted walk; 9 193 pairs at 320×240 and 16 441
-# at 640×480 after trimming, median residual 0.25 steps at both). Keyed by screen height.
-MEASURED: dict[int, DepthScale] = {
-    240: DepthScale(slope=0.1362, intercept=-0.70, height=240),
-    480: DepthScale(slope=0.1362, intercept=-0.90, height=480),
+@dataclass(frozen=True)
+class SurfaceScales:
+    """The buffer maps each kind of surface through its own line (doom-facts §5): walls and sprites."""
+
+    walls: DepthScale
+    sprites: DepthScale
+
+
+# Measured with `benchmarks/senses_depth.py` (E1M1, skill 3, seeds 1–3, 1 200 decisions each of
+# the `vdsg calibrate depth` walk): walls along clean rays against their perpendicular distance,
+# sprites against ViZDoom's object positions; robust fits, median residuals 0.23–0.25 steps.
+# 320×240: walls 15 659 pairs, sprites 9 044; 640×480: walls 15 621, sprites 12 766.
+MEASURED: dict[int, SurfaceScales] = {
+    240: SurfaceScales(DepthScale(0.1400, -1.25, 240), DepthScale(0.1362, -0.70, 240)),
+    480: SurfaceScales(DepthScale(0.1402, -2.04, 480), DepthScale(0.1362, -0.89, 480)),
 }
 
 
-def scale_for(height: int) -> DepthScale:
-    """The measured scale for a screen height (the nearest measured one; the slope barely moves)."""
-    nearest = min(MEASURED, key=lambda h: abs(h - height))
-    m = MEASURED[nearest]
-    return DepthScale(m.slope, m.intercept, height)
+def scales_for(height: int) -> SurfaceScales:
+    """The measured scales for a screen height (the nearest measured one; the slopes barely move)."""
+    m = MEASURED[min(MEASURED, key=lambda h: abs(h - height))]
+    return SurfaceScales(DepthScale(m.walls.slope, m.walls.intercept, height),
+                         DepthScale(m.sprites.slope, m.sprites.intercept, height))
 
 
 @dataclass(frozen=True)

@@ -25,7 +25,7 @@ import numpy as np
 
 from vdsg.engines.base import Units
 from vdsg.senses.classes import Seen
-from vdsg.senses.doom_depth import DepthScale, scale_for
+from vdsg.senses.doom_depth import SurfaceScales, scales_for
 from vdsg.senses.labelling import NONE
 from vdsg.senses.lesson import NOT_TAUGHT, Lesson
 from vdsg.senses.quantiser import WORKING_COLUMNS, WORKING_ROWS, shrink
@@ -80,9 +80,9 @@ def _nearest_run(rows: np.ndarray, horizon: int) -> tuple[int, int] | None:
 class DoomTeacher:
     """teach(depth, labels_buffer, labels, door_along) → Lesson at the eye's working resolution."""
 
-    def __init__(self, units: Units, *, scale: DepthScale | None = None, status_bar_rows: int = 0) -> None:
+    def __init__(self, units: Units, *, scales: SurfaceScales | None = None, status_bar_rows: int = 0) -> None:
         self.units = units
-        self.scale = scale
+        self.scales = scales
         self.status_bar_rows = status_bar_rows
         self.bearings_deg = column_bearings_deg(WORKING_COLUMNS, units.fov_deg)
         self._cos = np.cos(np.radians(self.bearings_deg))
@@ -95,13 +95,13 @@ class DoomTeacher:
         door_along: DoorAlong | None = None,
     ) -> Lesson:
         """The lesson of one state: its depth and labels buffers and its list of visible labels."""
-        scale = self.scale or scale_for(depth.shape[0])
+        scales = self.scales or scales_for(depth.shape[0])
         lw = shrink(labels_buffer, self.status_bar_rows)
-        perp = scale.perpendicular(shrink(depth, self.status_bar_rows))
-        lesson = _Builder(lw, perp, value_classes(labels))
+        dw = shrink(depth, self.status_bar_rows)
+        lesson = _Builder(lw, scales.walls.perpendicular(dw), scales.sprites.perpendicular(dw), value_classes(labels))
         for c in range(WORKING_COLUMNS):
             lesson.column(c, self.bearings_deg[c], self._cos[c], door_along)
-        return lesson.finish(self.bearings_deg, self._cos, scale.max_distance)
+        return lesson.finish(self.bearings_deg, self._cos, scales.walls.max_distance)
 
     def teach_state(self, state: Any, door_along: DoorAlong | None = None) -> Lesson:
         """The lesson of a vizdoom.GameState (depth and labels buffers enabled)."""
@@ -111,8 +111,8 @@ class DoomTeacher:
 class _Builder:
     """Fills a Lesson column by column."""
 
-    def __init__(self, lw: np.ndarray, perp: np.ndarray, classes: np.ndarray) -> None:
-        self.lw, self.perp, self.classes = lw, perp, classes
+    def __init__(self, lw: np.ndarray, perp: np.ndarray, sprite_perp: np.ndarray, classes: np.ndarray) -> None:
+        self.lw, self.perp, self.sprite_perp, self.classes = lw, perp, sprite_perp, classes
         rows, columns = lw.shape
         self.horizon = rows // 2
         self.pixel = np.full((rows, columns), NOT_TAUGHT, dtype=np.int8)
@@ -136,7 +136,8 @@ class _Builder:
             where = np.flatnonzero(col == sprite)
             if self.classes[sprite] >= 0:
                 self.sprite_value[c] = sprite
-                known = perp[where][np.isfinite(perp[where])]
+                seen = self.sprite_perp[where, c]
+                known = seen[np.isfinite(seen)]
                 self._name(c, Seen(int(self.classes[sprite])), where[0], where[-1] + 1,
                            float(np.median(known)) if known.size else np.nan)
         elif run is not None:
