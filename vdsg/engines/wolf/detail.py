@@ -17,7 +17,7 @@ import numpy as np
 from vdsg.spec import Weapon
 
 from .constants import (
-    DIR_ANGLE, DOOR_OPEN_MAX, DOOR_STATE_NAMES, ELEVATORTILE, EXITTILE, FL_AMBUSH, FL_ATTACKMODE, FL_SHOOTABLE,
+    DIR_ANGLE, DOOR_OPEN_MAX, DOOR_STATE_NAMES, DR_OPEN, ELEVATORTILE, EXITTILE, FL_AMBUSH, FL_ATTACKMODE, FL_SHOOTABLE,
     KEY_NAMES, LOCK_NAMES, MAPSIZE, NODIR, PUSHABLETILE, WEAPON_NAMES, AREATILE, NUMAREAS,
 )
 from .doors import has_key
@@ -56,7 +56,7 @@ class DoorInfo:
     lock: str  # none | gold | silver | key3 | key4 | elevator (an elevator door needs no key)
     state: str  # closed | opening | open | closing
     open_fraction: float  # 0 shut .. 1 fully open
-    passable: bool  # fully open: the tile is not solid
+    passable: bool  # fully open, so the door itself does not block (a live actor standing in it may)
     can_open: bool  # the player may open it (no lock, or the key is held)
 
 
@@ -196,7 +196,7 @@ def _door_info(world: World, door: Door) -> DoorInfo:
     x, y = tile_centre(door.tilex, door.tiley)
     return DoorInfo(door.number, (door.tilex, door.tiley), x, y, door.vertical, LOCK_NAMES[door.lock],
                     DOOR_STATE_NAMES[door.action], door.position / DOOR_OPEN_MAX,
-                    not world.actorat[door.tiley * MAPSIZE + door.tilex] and door.position == DOOR_OPEN_MAX,
+                    door.action == DR_OPEN,
                     has_key(world, door.lock))
 
 
