@@ -106,10 +106,12 @@ class Actuator:
         self.escape = escape
         self._dodge_side = 1.0
         self._scan_side = 1.0
+        self._last_pose = None
 
     def reset(self) -> None:
         self._dodge_side = 1.0
         self._scan_side = 1.0
+        self._last_pose = None
 
     def act(self, goal: Goal, facts: Facts, admission: Admission) -> Actuation:
         motion, target, detail, key = self._behave(goal, facts, admission)
@@ -118,6 +120,7 @@ class Actuator:
             if escaping is not None:
                 motion, detail = escaping
                 key = f"escape|{detail}"
+        self._last_pose = facts.pose
         return Actuation(motion.buttons(), motion, target, detail, key)
 
     # --- one behaviour per goal ----------------------------------------------------------------
@@ -154,10 +157,9 @@ class Actuator:
         if melee and e.distance > (in_hand.melee_range or 0) + e.radius:
             forward = 1.0  # close in with a fist, a chainsaw or a knife
         fire = aimed and f.weapon_ready and select is None and in_hand is not None and in_hand.usable
+        # No strafing while aiming: a side-step moves the bearing by more than the aim tolerance at
+        # every range worth shooting at. Projectiles are DODGE's business.
         strafe = 0.0
-        if f.hit_recently and not melee:
-            strafe = self._dodge_side
-            self._dodge_side = -self._dodge_side
         target = f"{e.kind} #{e.id} {self.units.metres(e.distance):.1f} m {_side(e.bearing_deg)}"
         weapon = arm.weapon.name.lower() if arm else "no usable weapon"
         motion = Motion(forward, strafe, e.bearing_deg, trigger=fire, select_slot=select)
@@ -222,10 +224,24 @@ class Actuator:
         steer = self.router.steer(f, goal, pickup)
         key = f"route|{steer.target}"
         if steer.wait:
-            return Motion(use=steer.use_now), steer.reason, key
+            return replace(self._brake(f), use=steer.use_now), steer.reason, key
         if steer.waypoint is None:
             return replace(self._wander(f), use=steer.use_now), steer.reason, key
         return replace(self._head_for(f, steer.waypoint), use=steer.use_now), steer.reason, key
+
+    def _brake(self, f: Facts) -> Motion:
+        """Hold still: push against the drift of the last decision (a run coasts a long way)."""
+        last = self._last_pose
+        if last is None:
+            return Motion()
+        dx, dy = f.pose.x - last.x, f.pose.y - last.y
+        if math.hypot(dx, dy) < 0.25 * self.units.player_radius:
+            return Motion()
+        a = math.radians(f.pose.angle_deg)
+        along = dx * math.cos(a) + dy * math.sin(a)
+        side = -dx * math.sin(a) + dy * math.cos(a)
+        return Motion(forward=-0.5 if along > 0 else 0.5 if along < 0 else 0.0,
+                      strafe=-0.5 if side > 0 else 0.5 if side < 0 else 0.0)
 
     def _head_for(self, f: Facts, point: tuple[float, float]) -> Motion:
         bearing = relative_bearing(f.pose, *point)

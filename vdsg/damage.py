@@ -36,9 +36,9 @@ class Hit:
 
     def sentence(self) -> str:
         if self.source == UNSEEN:
-            return f"{self.amount:.0f} damage from nothing the report could see, while {self.goal}"
+            return f"{self.amount:g} damage from nothing the report could see, while {self.goal}"
         seen = "in view" if self.in_view else "not in view"
-        return f"{self.amount:.0f} damage attributed to a {self.source} {self.distance_m:.1f} m away ({seen}), while {self.goal}"
+        return f"{self.amount:g} damage attributed to a {self.source} {self.distance_m:.1f} m away ({seen}), while {self.goal}"
 
 
 @dataclass

@@ -72,6 +72,7 @@ class Hooks:
     """Optional per-decision observers (Rerun logging, benchmarks). They never change a decision."""
 
     on_decision: list[Callable[[Observation, Facts, dict], None]] = field(default_factory=list)
+    on_finish: list[Callable[[dict], None]] = field(default_factory=list)
 
 
 class Referee:
@@ -276,6 +277,8 @@ class Referee:
             except RecordError as exc:
                 summary["error"] = str(exc)
         self.console.summary(summary)
+        for hook in self.hooks.on_finish:
+            hook(summary)
         return summary
 
 

@@ -59,9 +59,13 @@ class Run:
         try:
             return self.referee.run(self.config.seed, list(self.config.orders))
         finally:
-            self.engine.close()
-            if self.record is not None:
-                self.record.close()
+            self.close()
+
+    def close(self) -> None:
+        """Close the engine and the record (both idempotent)."""
+        self.engine.close()
+        if self.record is not None:
+            self.record.close()
 
 
 def build_engine(cfg: RunConfig) -> Engine:
@@ -88,8 +92,11 @@ def build_actor(cfg: RunConfig, engine: Engine):
     raise EngineError(f"actor `{cfg.actor}` is not one of {', '.join(ACTORS)}")
 
 
-def build_run(cfg: RunConfig, *, record_path: Path | None, console: Console) -> Run:
-    """Everything for one episode. The engine is closed again if anything after it fails."""
+def build_run(cfg: RunConfig, *, record_path: Path | None, console: Console, actor: Any = None) -> Run:
+    """Everything for one episode. The engine is closed again if anything after it fails.
+
+    `actor`: any object with the Actor protocol (vdsg/actors/base.py); default: cfg.actor's.
+    """
     engine = build_engine(cfg)
     try:
         if cfg.engine == "doom":
@@ -104,9 +111,12 @@ def build_run(cfg: RunConfig, *, record_path: Path | None, console: Console) -> 
     except BaseException:
         engine.close()
         raise
+    chosen = actor if actor is not None else build_actor(cfg, engine)
+    config = cfg.to_json()
+    config["actor"] = getattr(chosen, "name", type(chosen).__name__)
     referee = Referee(
-        engine, lane.situation, build_actor(cfg, engine), Actuator(engine.units, lane.router, lane.escape), Desk(),
-        record=record, console=console, senses=lane.senses, header={"config": cfg.to_json(), **lane.header},
+        engine, lane.situation, chosen, Actuator(engine.units, lane.router, lane.escape), Desk(),
+        record=record, console=console, senses=lane.senses, header={"config": config, **lane.header},
         hooks=lane.hooks,
     )
-    return Run(cfg, engine, referee, record, lane.extras)
+    return Run(cfg, engine, referee, record, {"router": lane.router, **lane.extras})

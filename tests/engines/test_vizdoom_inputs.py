@@ -74,23 +74,17 @@ def test_audit_of_a_missing_record_is_one_line_and_exit_2(tmp_path):
     assert_one_line_error(result, "cannot read", "`no/such/record.jsonl`")
 
 
-def test_unparseable_order_is_refused_with_its_column_and_the_game_plays_on(tmp_path):
-    """What the runtime does today with an --order the grammar cannot read.
+def test_unparseable_order_is_refused_before_the_game_starts(tmp_path):
+    """A typo in --order would silently play a whole episode without the intended limit: refuse it.
 
-    The referee's desk refuses it at intake with the grammar's reason (the column, what was
-    expected), records the refusal, and the episode is played without it; the exit code is the
-    episode's (0 for a timeout). No traceback, and the phrase never stands.
+    The line names the phrase, the column and what the grammar expected; no engine starts and no
+    record is opened.
     """
     record = tmp_path / "record.jsonl"
     result = vdsg_cli("play", "--order", "flarp the gun", "--timeout", "1", "--record", str(record), cwd=tmp_path)
-    assert "Traceback" not in result.stderr + result.stdout
-    assert result.returncode == 0, result.stderr
-    refusal = [ln for ln in (result.stdout + result.stderr).splitlines() if "`flarp the gun` refused" in ln]
-    assert len(refusal) == 1 and "column 1" in refusal[0] and "expected" in refusal[0]
-    lines = [json.loads(ln) for ln in record.read_text().splitlines()]
-    intake = [ln for ln in lines if ln["type"] == "intake"]
-    assert [(ln["verdict"], ln["text"]) for ln in intake] == [("refused", "flarp the gun")]
-    assert all(ln["orders"] == [] for ln in lines if ln["type"] == "decision")
+    line = assert_one_line_error(result, "`flarp the gun`", "column 1", "expected")
+    assert "unparseable" in line
+    assert not record.exists()
 
 
 def test_a_good_short_run_exits_0_and_its_record_passes_the_audit(tmp_path):

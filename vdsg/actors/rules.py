@@ -31,6 +31,8 @@ class RuleThresholds:
     ammo_low_fraction: float = 0.25
     engage_within_m: float = 20.0  # farther than this, only an enemy facing the pilot is engaged
     melee_within_m: float = 3.0  # with nothing but a melee weapon, engage only this close
+    futile_after_s: float = 3.0  # engaging one enemy this long without a shot on target...
+    futile_for_s: float = 10.0  # ...leaves it alone this long (a ledge or a window in the way)
 
 
 class RuleActor:
@@ -41,10 +43,12 @@ class RuleActor:
     def __init__(self, units: Units, thresholds: RuleThresholds = RuleThresholds()) -> None:
         self.units = units
         self.t = thresholds
-        self._last_hit_tic: int | None = None
+        self.reset(0)
 
     def reset(self, seed: int) -> None:
         self._last_hit_tic = None
+        self._engaged: tuple[int, int, float] | None = None  # (enemy id, since tic, shots on target then)
+        self._futile: dict[int, int] = {}  # enemy id → tic until which it is left alone
 
     def propose(self, facts: Facts, domain: frozenset[Goal]) -> Proposal:
         if facts.hit_recently:
@@ -89,9 +93,10 @@ class RuleActor:
 
         ranged = any(a.usable and a.melee_range is None for a in f.arms)
         reach = (t.engage_within_m if ranged else t.melee_within_m) * m
-        worth = [e for e in seen if e.distance <= reach or (ranged and e.faces_pilot)]
+        worth = [e for e in seen if (e.distance <= reach or (ranged and e.faces_pilot)) and not self._is_futile(e.id, f.tic)]
         if worth and any(a.usable for a in f.arms):
             e = worth[0]
+            self._track_engagement(e.id, f)
             side = "left" if e.bearing_deg > 0 else "right"
             facing = ", facing the pilot" if e.faces_pilot else ""
             out[Goal.ATTACK] = f"a {e.kind} in view {e.distance / m:.1f} m away, {abs(e.bearing_deg):.0f}° {side}{facing}"
@@ -105,6 +110,19 @@ class RuleActor:
 
         out[Goal.EXPLORE] = "nothing more pressing: making progress through the map"
         return out
+
+    def _is_futile(self, enemy_id: int, tic: int) -> bool:
+        return self._futile.get(enemy_id, -1) > tic
+
+    def _track_engagement(self, enemy_id: int, f: Facts) -> None:
+        """An enemy engaged for futile_after_s with no shot on target is left alone for futile_for_s."""
+        hits = f.counters.get("shots_on_target", 0.0)
+        tps = self.units.tics_per_second
+        if self._engaged is None or self._engaged[0] != enemy_id or hits > self._engaged[2]:
+            self._engaged = (enemy_id, f.tic, hits)
+        elif f.tic - self._engaged[1] >= self.t.futile_after_s * tps:
+            self._futile[enemy_id] = f.tic + int(self.t.futile_for_s * tps)
+            self._engaged = None
 
     def _resupply_reason(self, f: Facts) -> str | None:
         m = self.units.units_per_metre

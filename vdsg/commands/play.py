@@ -9,6 +9,7 @@ from pathlib import Path
 
 from vdsg.console import Console
 from vdsg.engines.base import Outcome
+from vdsg.errors import IntakeError, RecordError
 from vdsg.record import default_path
 from vdsg.session import ACTORS, ENGINES, RunConfig, build_run
 
@@ -60,18 +61,46 @@ def config_from(args: argparse.Namespace, seed: int | None = None) -> RunConfig:
     )
 
 
+def refuse_unreadable_orders(orders: list[str]) -> None:
+    """An --order the grammar cannot read is a typo: refuse it before any engine starts (exit 2)."""
+    from vdsg.intake import IntakeRefusal, parse_phrase
+
+    for text in orders:
+        try:
+            parse_phrase(text)
+        except IntakeRefusal as refusal:
+            raise IntakeError(f"--order `{text}` refused: {refusal}") from None
+
+
 def run(args: argparse.Namespace) -> int:
     console = Console("json" if args.json else "quiet" if args.quiet else "text")
+    refuse_unreadable_orders(args.order)
     record_path = Path(args.record) if args.record else default_path()
+    if args.rerun:
+        check_writable(Path(args.rerun))
     built = build_run(config_from(args), record_path=record_path, console=console)
     if args.rerun:
         from vdsg.viewer import attach_rerun
 
-        attach_rerun(built, Path(args.rerun))
+        try:
+            attach_rerun(built, Path(args.rerun))
+        except BaseException:
+            built.close()
+            raise
     if args.interactive:
         _read_orders_from_stdin(built.referee)
     summary = built.play()
     return EXIT_CODES.get(summary["outcome"], 1)
+
+
+def check_writable(path: Path) -> None:
+    """A file we are about to create: its folder must exist or be creatable, and it must not be a folder."""
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise RecordError(f"cannot write `{path}`: {exc.strerror or exc}") from None
+    if path.is_dir():
+        raise RecordError(f"`{path}` is a folder, not a file")
 
 
 def _read_orders_from_stdin(referee) -> None:
