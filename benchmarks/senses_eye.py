@@ -4,7 +4,9 @@ Each seed is one 120 s game-time run (episodes restart after a death) of the scr
 tests/senses/doom_walk.py: it runs, turns every 3 s, steers off walls, uses doors, fires at a
 centred enemy, and the stuck escape takes the wheel when the stuck rule fires. A fresh eye looks
 at every decision *before* it is taught that frame's lesson, so every agreement figure is a
-prediction. Also printed: stuck events per 1 000 decisions of that walker, and the machine.
+prediction. A look is timed during play (the engine shares the machine's two cores) and again
+alone, on every tenth frame of the run with the engine stopped. Also printed: stuck events per
+1 000 decisions of that walker, and the machine.
 
 Run from the checkout:  .venv/bin/python benchmarks/senses_eye.py [--seeds 1 2 3] [--seconds 120]
 """
@@ -14,6 +16,7 @@ from __future__ import annotations
 import argparse
 import math
 import subprocess
+import time
 import sys
 from pathlib import Path
 
@@ -35,14 +38,20 @@ def pct(x: float | None) -> str:
 
 
 def report_seed(seed: int, decisions: int, resolution: str) -> dict:
-    result, eye, _ = walk(seed, decisions, resolution=resolution)
+    result, eye, _ = walk(seed, decisions, resolution=resolution, keep_every=10)
+    alone = []
+    for frame in result.frames:  # the same eye on frames of its run, with the engine stopped
+        t = time.perf_counter()
+        eye.look(frame)
+        alone.append(1e3 * (time.perf_counter() - t))
     s = eye.score
     confusion = s.confusion
-    row = {"seed": seed, "agreement": s.agreement, "look_ms": result.look_ms, "confusion": confusion,
+    row = {"seed": seed, "agreement": s.agreement, "look_ms": result.look_ms, "alone_ms": alone, "confusion": confusion,
            "stuck": result.stuck_events, "decisions": result.decisions, "deaths": result.deaths,
            "eps": {c: (s.epsilon(c), s.epsilon(c, law=True), s.ranged(c), eye.ranger.k(c)) for c in THINGS}}
     print(f"seed {seed}: agreement {pct(s.agreement)} over {s.labelled} columns of {s.frames} looks; "
-          f"look median {np.median(result.look_ms):.2f} ms (p90 {np.percentile(result.look_ms, 90):.2f}); "
+          f"look median {np.median(result.look_ms):.2f} ms (p90 {np.percentile(result.look_ms, 90):.2f}) during play, "
+          f"{np.median(alone):.2f} ms alone; "
           f"teach median {np.median(result.teach_ms):.2f} ms; {result.deaths} deaths; "
           f"{1000 * result.stuck_events / result.decisions:.0f} stuck events per 1000 decisions")
     for c in THINGS:
@@ -59,9 +68,11 @@ def pooled(rows: list[dict]) -> None:
     named = confusion.sum()
     agreed = sum(confusion[c, c] for c in THINGS)
     looks = np.concatenate([r["look_ms"] for r in rows])
+    alone = np.concatenate([r["alone_ms"] for r in rows])
     print(f"pooled over seeds {[r['seed'] for r in rows]}: agreement {pct(agreed / named)} "
           f"(per seed {', '.join(pct(r['agreement']).strip() for r in rows)}); "
-          f"look median {np.median(looks):.2f} ms, p90 {np.percentile(looks, 90):.2f} ms over {looks.size} looks; "
+          f"look median {np.median(looks):.2f} ms, p90 {np.percentile(looks, 90):.2f} ms over {looks.size} looks during play "
+          f"({np.median(alone):.2f} ms median alone, {alone.size} looks); "
           f"stuck events per 1000 decisions {1000 * sum(r['stuck'] for r in rows) / sum(r['decisions'] for r in rows):.0f}")
     for c in THINGS:
         eps = [r["eps"][c][0] for r in rows if r["eps"][c][0] is not None]

@@ -60,8 +60,10 @@ def run(seed: int, decisions: int) -> tuple[Odometer, dict[int, list[float]]]:
             forward = 1.0 if turn_left == 0.0 and turn == 0.0 and (step or last < 1.0) else 0.0
             game.make_action([RUN_COMMAND * forward, 0.0, -turn / units.tics_per_decision, 0.0, 0.0],
                              units.tics_per_decision)
-            if game.is_episode_finished():
-                break
+            if game.is_episode_finished():  # died: a new episode, and the next run starts from rest
+                game.new_episode()
+                step, last, turn_left = 0, 0.0, 0.0
+                continue
             after = pose_of(game.get_state())
             odometer.observe(forward, 0.0, turn, before, after)
             moved = planar_displacement(before, after)
@@ -91,6 +93,7 @@ def main() -> int:
         speed = u.metres(odo.pace) / u.seconds_per_decision
         print(f"seed {seed}: pace p̂ = {odo.pace:.1f} map units per decision ({speed:.1f} m/s), spread "
               f"{odo.reading().error:.1f}, {odo.samples} clean samples, settled after {odo.settled_after} samples "
+              f"at {odo.settled_pace:.1f} "
               f"(within 2% over {math.ceil(1.0 / u.seconds_per_decision)} samples); turn gain {odo.turn_gain:.3f} "
               f"(settled after {odo.turn_settled_after})")
     ramp = [(k, float(np.median(merged[k])), len(merged[k])) for k in sorted(merged) if k <= 16 and len(merged[k]) >= 3]

@@ -239,7 +239,8 @@ class Escape:
         beta, depth, ahead = deepest_open_space(profile)
         side = self._next_side if ahead else (1.0 if beta > 0 else -1.0)
         theta = side * float(np.clip(abs(beta), z.min_pivot_deg, z.max_pivot_deg))
-        gain = self.odometer.turn_gain or 1.0
+        measured = self.odometer.turn_gain
+        gain = measured if measured is not None and measured > 0.1 else 1.0  # unmeasured or absurd: as told
         n_pivot = max(1, math.ceil(abs(theta) / (self.omega_deg * gain) - 1e-9))
         per = theta / (n_pivot * gain)
         metre = self.units.units_per_metre

@@ -120,6 +120,7 @@ class WalkResult:
     paces: list[float] = field(default_factory=list)  # clean full-run displacement per decision
     named: list[int] = field(default_factory=list)  # per look: columns the teacher named
     agreed: list[int] = field(default_factory=list)  # per look: of those, where the eye agreed
+    frames: list[np.ndarray] = field(default_factory=list)  # every `keep_every`-th frame, if asked
 
     def agreement(self, first: int = 0, end: int | None = None) -> float:
         """Agreement over looks [first, end): e.g. after the eye's first seconds of learning."""
@@ -166,10 +167,12 @@ def walk(
     map_name: str = "E1M1",
     units: Units = DOOM_UNITS,
     on_state: Callable[[object, Pose], None] | None = None,
+    keep_every: int = 0,
 ) -> tuple[WalkResult, Eye, Odometer]:
     """Walk `decisions` decisions (new episodes after deaths); the eye looks, is scored, learns.
 
-    on_state(state, pose), when given, sees every ViZDoom state before the decision is taken.
+    on_state(state, pose), when given, sees every ViZDoom state before the decision is taken;
+    keep_every > 0 keeps every keep_every-th frame in the result (to time looks without the engine).
     """
     game = make_game(seed, resolution, map_name)
     odometer = Odometer(units)
@@ -194,6 +197,8 @@ def walk(
             t1 = time.perf_counter()
             look = eye.look(state.screen_buffer)
             t2 = time.perf_counter()
+            if keep_every and result.decisions % keep_every == 0:
+                result.frames.append(state.screen_buffer.copy())
             comparison = eye.compare(look, lesson)
             eye.learn(look, lesson)
             result.named.append(comparison.labelled)

@@ -60,7 +60,7 @@ def test_wolf_like_constant_pace_settles_at_once():
     drive(odo, [pace] * 30)
     assert odo.pace == pytest.approx(pace)
     k = math.ceil(1.0 / WOLF_LIKE.seconds_per_decision)  # the settling window: one second of decisions
-    assert odo.settled_after == k
+    assert odo.settled_after == k and odo.settled_pace == pytest.approx(pace)
     assert odo.reading().value == pytest.approx(pace) and odo.reading().error == pytest.approx(0.0)
 
 

@@ -11,7 +11,6 @@ from vdsg.senses.odometer import Odometer
 from vdsg.senses.ranging import RangeProfile, column_bearings_deg
 from vdsg.stuck import (
     Escape,
-    EscapeSizing,
     StuckEvent,
     StuckGuard,
     StuckRule,

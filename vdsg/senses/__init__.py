@@ -3,9 +3,16 @@
 odometer — pace and turn gain measured from the engine's own poses;
 eye — column labels, cards and a range profile from the rendered frame, taught by a teacher
 (teacher_doom on DOOM) and reporting its agreement with that teacher and its ranging error.
+The stuck rule and its escape, which read both, live in vdsg.stuck.
 """
 
 from vdsg.senses.base import Reading, Sense
-from vdsg.senses.odometer import Odometer
+from vdsg.senses.cards import Card
+from vdsg.senses.classes import Seen
+from vdsg.senses.eye import Eye, EyeSettings, Look
+from vdsg.senses.lesson import Lesson
+from vdsg.senses.odometer import Odometer, OdometerSettings
+from vdsg.senses.ranging import RangeProfile
 
-__all__ = ["Odometer", "Reading", "Sense"]
+__all__ = ["Card", "Eye", "EyeSettings", "Lesson", "Look", "Odometer", "OdometerSettings", "RangeProfile",
+           "Reading", "Seen", "Sense"]

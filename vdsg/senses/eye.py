@@ -14,6 +14,7 @@ on DOOM) is the only part that knows an engine.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -49,6 +50,7 @@ class EyeSettings:
     ranging: RangingSettings = RangingSettings()
     quantiser: Quantiser = Quantiser()
     self_rate: float = 0.05  # how fast the learned mask of the pilot's own weapon follows the teacher
+    recent_s: float = 10.0  # "lately" for the console's agreement, in game seconds
 
 
 class Eye:
@@ -72,7 +74,7 @@ class Eye:
         self.models = ClassModels(settings.models)
         self.ranger = Ranger(settings.ranging)
         self.edges = EdgeModel()
-        self.score = EyeScore()
+        self.score = EyeScore(recent_frames=max(1, math.ceil(settings.recent_s / units.seconds_per_decision)))
         self.bearings_deg = column_bearings_deg(WORKING_COLUMNS, units.fov_deg)
         self._cos = np.cos(np.radians(self.bearings_deg))
         self._self_frequency = np.zeros((WORKING_ROWS, WORKING_COLUMNS))

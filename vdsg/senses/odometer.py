@@ -65,6 +65,7 @@ class _Estimate:
         self.tolerance = tolerance
         self.count = 0
         self.settled_after: int | None = None
+        self.settled_value: float | None = None
         self.value: float | None = None
 
     def add(self, ratio: float) -> None:
@@ -73,7 +74,7 @@ class _Estimate:
         self.value = float(np.quantile(np.fromiter(self.samples, float), self.quantile))
         self.history.append(self.value)
         if self.settled_after is None and self.is_settled():
-            self.settled_after = self.count
+            self.settled_after, self.settled_value = self.count, self.value
 
     def is_settled(self) -> bool:
         """The estimate over the last k samples stayed within the tolerance of its current value."""
@@ -155,6 +156,11 @@ class Odometer:
     def settled_after(self) -> int | None:
         """How many clean samples it took until the pace first held within the tolerance."""
         return self._pace.settled_after
+
+    @property
+    def settled_pace(self) -> float | None:
+        """The pace when it first settled."""
+        return self._pace.settled_value
 
     @property
     def turn_settled_after(self) -> int | None:

@@ -28,7 +28,7 @@ from vdsg.senses.classes import Seen
 from vdsg.senses.doom_depth import SurfaceScales, scales_for
 from vdsg.senses.labelling import NONE
 from vdsg.senses.lesson import NOT_TAUGHT, Lesson
-from vdsg.senses.quantiser import WORKING_COLUMNS, WORKING_ROWS, shrink
+from vdsg.senses.quantiser import WORKING_COLUMNS, shrink
 from vdsg.senses.ranging import RangeProfile, column_bearings_deg
 
 WALL_VALUE = 0
