@@ -198,3 +198,18 @@ def test_elevator_switch_only_facing_east_or_west() -> None:
     run_tic(world, USE)
     assert world.game.playstate == "completed"
     assert world.tilemap[5 * 64 + 12] == 22  # the switch is thrown
+
+
+def test_a_pushwall_slides_two_tiles() -> None:
+    cells = {(10, y): "#" for y in range(1, 31)} | {(10, 5): "*", (3, 3): ">", (20, 20): "S"}
+    world = setup_level(box_map(cells), 2, 0)
+    assert world.game.secrettotal == 1
+    place(world, (9, 5), 0)
+    run_tic(world, USE)
+    assert world.game.secretcount == 1 and world.pwall_state
+    for _ in range(300):
+        run_tic(world, IDLE)
+    assert not world.pwall_state
+    solid = [bool(world.actorat[5 * 64 + x]) for x in (10, 11, 12, 13)]
+    assert solid == [False, False, True, False]  # 128 tics a tile, stopped after two
+    assert world.tilemap[5 * 64 + 12] == 1

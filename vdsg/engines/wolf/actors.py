@@ -17,7 +17,7 @@ from .constants import (
 )
 from .doors import is_area_connected, open_door
 from .sight import check_line, check_sight
-from .world import Actor, State, World, tile_index
+from .world import Actor, World, tile_index
 
 DIAGONAL = {(EAST, NORTH): NORTHEAST, (NORTH, EAST): NORTHEAST, (EAST, SOUTH): SOUTHEAST,
             (SOUTH, EAST): SOUTHEAST, (WEST, NORTH): NORTHWEST, (NORTH, WEST): NORTHWEST,
@@ -373,7 +373,3 @@ def t_dog_chase(world: World, ob: Actor) -> None:
 
 
 THINKS = {"T_Stand": t_stand, "T_Path": t_path, "T_Chase": t_chase, "T_DogChase": t_dog_chase}
-
-
-def state_of(ob: Actor) -> State:
-    return ob.state

@@ -142,6 +142,3 @@ def static_sprite(category: str, pickup_class: str | None) -> tuple[np.ndarray, 
         return _item(CLASS_COLOURS["obstacle"], "tall")
     return _item(CLASS_COLOURS["decoration"], "flat")
 
-
-__all__ = ["CLASS_COLOURS", "actor_sprite", "door_image", "static_sprite", "wall_image", "HANS", "GRETEL",
-           "MUTANT", "OFFICER", "SS"]

@@ -25,7 +25,6 @@ from .world import Actor, World, tile_index
 # attackinfo: per weapon, per frame, the frame's attack (0 none, 1 gun, 2 knife, 3 MG loop, 4 chain
 # loop+shot, -1 end)
 ATTACKS = ((0, 2, 0, -1), (0, 1, 0, -1), (0, 1, 3, -1), (0, 1, 4, -1))
-SHOOTABLE_KINDS = (GUARD, OFFICER, SS, DOG, MUTANT, HANS, GRETEL)
 
 
 # --- the player takes damage ----------------------------------------------------------------------
@@ -154,13 +153,13 @@ def knife_attack(world: World) -> None:
 
 
 def gun_attack(world: World) -> None:
-    """GunAttack: noise; the nearest candidate with a clear line, then the distance roll."""
+    """GunAttack: noise; the nearest candidate, if the line to it is clear, then the distance roll."""
     world.madenoise = True
     world.counters.shots_fired += 1
     targets = _targets(world)
-    target = next((a for a in targets if check_line(world, a)), None)
-    if target is None:
-        return
+    if not targets or not check_line(world, targets[0]):
+        return  # the nearest candidate is behind something: the shot misses (no farther target)
+    target = targets[0]
     p = world.player
     dist = max(abs(target.tilex - p.tilex), abs(target.tiley - p.tiley))
     if dist < 2:

@@ -13,7 +13,6 @@ TICS_PER_SECOND = 70
 MAPSIZE = 64
 TILESHIFT = 16
 TILEGLOBAL = 1 << TILESHIFT
-HALFTILE = TILEGLOBAL // 2
 UNSIGNEDSHIFT = 8  # positions >> 8 give the 1/256-tile units of CheckLine
 MINDIST = 0x5800  # player half-width; nearest a wall may be drawn
 PLAYERSIZE = MINDIST
@@ -65,7 +64,6 @@ PUSHABLETILE = 98
 EXITTILE = 99
 DEAD_GUARD_CODE = 124
 FIRST_STATIC_CODE = 23
-LAST_STATIC_CODE = 71  # 72..74 are Spear-only and index past the WL6 table
 
 # --- pickups (WL_AGENT.C GetBonus) -------------------------------------------------------------
 MAX_HEALTH = 100
@@ -77,9 +75,7 @@ EXTRAPOINTS = 40000
 
 # --- weapons -----------------------------------------------------------------------------------
 WP_KNIFE, WP_PISTOL, WP_MACHINEGUN, WP_CHAINGUN = 0, 1, 2, 3
-WEAPON_NAMES = ("knife", "pistol", "machine gun", "chaingun")
 ATTACK_FRAME_TICS = 6
-SHOOTDELTA_DIVISOR = 10  # shootdelta = viewwidth / 10
 KNIFE_REACH = 0x18000
 
 # --- directions (WL_DEF.H dirtype) ---------------------------------------------------------------
@@ -109,7 +105,6 @@ SPDDOG = 1500
 
 GUARD, OFFICER, SS, DOG, MUTANT, HANS, GRETEL, DEAD_GUARD = (
     "guard", "officer", "ss", "dog", "mutant", "hans", "gretel", "dead guard")
-ENEMY_KINDS = (GUARD, OFFICER, SS, DOG, MUTANT, HANS, GRETEL)
 
 # starthitpoints[difficulty] for the kinds this engine runs (WL_ACT2.C)
 START_HITPOINTS = {

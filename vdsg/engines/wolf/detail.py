@@ -18,7 +18,7 @@ from vdsg.spec import Weapon
 
 from .constants import (
     DIR_ANGLE, DOOR_OPEN_MAX, DOOR_STATE_NAMES, DR_OPEN, ELEVATORTILE, EXITTILE, FL_AMBUSH, FL_ATTACKMODE, FL_SHOOTABLE,
-    KEY_NAMES, LOCK_NAMES, MAPSIZE, NODIR, PUSHABLETILE, WEAPON_NAMES, AREATILE, NUMAREAS,
+    KEY_NAMES, LOCK_NAMES, MAPSIZE, NODIR, PUSHABLETILE, AREATILE, NUMAREAS,
 )
 from .doors import has_key
 from .projection import FOV_DEG, PIXEL_FOCAL, SCALE
@@ -298,4 +298,4 @@ def build_detail(world: World, grid: TileGrid, teacher: ColumnTeacher, drawn: fr
 
 
 __all__ = ["WolfDetail", "DoorInfo", "ActorInfo", "StaticInfo", "PlayerInfo", "TileGrid", "UseTarget",
-           "ColumnTeacher", "build_detail", "GridCache", "wolf_to_pose", "tile_centre", "tile_at", "WEAPON_NAMES"]
+           "ColumnTeacher", "build_detail", "GridCache", "wolf_to_pose", "tile_centre", "tile_at"]

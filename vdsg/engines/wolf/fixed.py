@@ -64,9 +64,3 @@ def wrap_angle(angle: int) -> int:
     if angle < 0:
         angle += ANGLES
     return angle
-
-
-def sine_value(angle: int) -> float:
-    """The table's sine as a float in [-1, 1], for the renderer and for tests."""
-    magnitude, negative = SINTABLE[angle % ANGLES]
-    return -magnitude / 65536 if negative else magnitude / 65536

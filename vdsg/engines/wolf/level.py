@@ -20,7 +20,7 @@ from .formats import MapPlanes
 from .movement import thrust
 from .pickups import spawn_static
 from .statinfo import static_type_of_code
-from .world import Player, World, tile_index
+from .world import Player, World
 
 
 def _load_tiles(world: World) -> None:
@@ -95,13 +95,3 @@ def setup_level(planes: MapPlanes, difficulty: int, seed: int, slot: int = 0) ->
     if ELEVATORTILE not in planes.plane0 and EXITTILE not in planes.plane1:
         raise MapFormatError(f"map `{planes.name}` has no elevator switch or exit tile")
     return world
-
-
-def exits(world: World) -> list[tuple[int, int]]:
-    """Tiles of elevator switches (plane 0 code 21) and exit tiles (plane 1 code 99)."""
-    found = [divmod(i, MAPSIZE)[::-1] for i, c in enumerate(world.plane0) if c == ELEVATORTILE]
-    found += [divmod(i, MAPSIZE)[::-1] for i, c in enumerate(world.plane1) if c == EXITTILE]
-    return found
-
-
-__all__ = ["setup_level", "exits", "tile_index"]

@@ -49,16 +49,6 @@ def transform(view: View, x: int, y: int, fudge: int) -> tuple[int, int]:
     return nx, ny
 
 
-def raw_height(nx: int) -> int:
-    """heightnumerator / (nx >> 8): the wallheight[] value, 8 units per pixel of half-height."""
-    return HEIGHTNUMERATOR // (max(nx, MINDIST) >> 8)
-
-
-def pixel_height(raw: int) -> int:
-    """On-screen pixels for a raw height: 2 * (raw >> 3), clamped to the largest scaler."""
-    return 2 * min(raw >> 3, MAXSCALE)
-
-
 def project_actor(view: View, x: int, y: int, fudge: int = ACTORSIZE) -> tuple[int, int, int, int]:
     """(transx, transy, viewx, viewheight) as TransformActor sets them; viewheight 0 when too close."""
     nx, ny = transform(view, x, y, fudge)

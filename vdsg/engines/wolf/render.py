@@ -19,7 +19,7 @@ from .fixed import c_div
 from .projection import (
     CENTERX, HEIGHTNUMERATOR, HORIZON, MAXSCALE, VIEW_HEIGHT, VIEW_WIDTH, View, project_actor,
 )
-from .raycast import KIND_DOOR, KIND_PUSHWALL, Cast
+from .raycast import KIND_DOOR, KIND_NAMES, Cast
 from .statinfo import PICKUP_CLASS, STATIC_TYPES
 from .textures import CEILING_TEXEL, COLUMN_ENTRIES, FLOOR_TEXEL, Textures
 from .visibility import current_view, update_visibility
@@ -54,9 +54,6 @@ class Frame:
     image: np.ndarray  # (200, 320, 3) uint8
     teacher: ColumnTeacher
     drawn: frozenset[int]  # uids of actors and statics drawn this frame
-
-
-KIND_LABELS = ("none", "wall", "door", "elevator", "pushwall")
 
 
 def wall_heights(cast: Cast) -> np.ndarray:
@@ -196,7 +193,7 @@ def render(world: World, textures: Textures, atlas: np.ndarray) -> Frame:
     image = canvas.view(np.uint8).reshape(VIEW_HEIGHT, VIEW_WIDTH, 3)
     tiles = np.maximum(cast.tile, 0)
     column_teacher = ColumnTeacher(
-        hit_kind=tuple(KIND_LABELS[k] for k in cast.kind.tolist()),
+        hit_kind=tuple(KIND_NAMES[k] for k in cast.kind.tolist()),
         hit_distance=cast.distance.astype(np.float32),
         hit_tile_x=(tiles % MAPSIZE).astype(np.int16),
         hit_tile_y=(tiles // MAPSIZE).astype(np.int16),
@@ -207,4 +204,4 @@ def render(world: World, textures: Textures, atlas: np.ndarray) -> Frame:
     return Frame(image, column_teacher, frozenset(drawn))
 
 
-__all__ = ["ColumnTeacher", "Frame", "render", "wall_heights", "KIND_PUSHWALL"]
+__all__ = ["ColumnTeacher", "Frame", "render", "wall_heights"]

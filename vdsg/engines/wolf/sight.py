@@ -9,7 +9,7 @@ do, and half-open doors compare as the original does.
 
 from __future__ import annotations
 
-from .constants import MAPSIZE, MINSIGHT, NORTH, EAST, SOUTH, WEST
+from .constants import EAST, MAPSIZE, MINSIGHT, NORTH, SOUTH, UNSIGNEDSHIFT, WEST
 from .doors import is_area_connected
 from .fixed import c_div
 from .world import Actor, World
@@ -34,9 +34,9 @@ def _clamp_step(delta: int, deltafrac: int) -> int:
 def check_line(world: World, ob: Actor) -> bool:
     """True when the straight line from `ob` to the player is unobstructed."""
     p = world.player
-    x1, y1 = ob.x >> 8, ob.y >> 8
+    x1, y1 = ob.x >> UNSIGNEDSHIFT, ob.y >> UNSIGNEDSHIFT
     xt1, yt1 = x1 >> 8, y1 >> 8
-    x2, y2 = p.x >> 8, p.y >> 8
+    x2, y2 = p.x >> UNSIGNEDSHIFT, p.y >> UNSIGNEDSHIFT
     xt2, yt2 = p.tilex, p.tiley
 
     if xt2 != xt1:
