@@ -15,9 +15,6 @@ def command(*buttons: Button, turn_deg: float | None = None) -> MaskedCommand:
     return mask_command(ButtonVector(pressed, turn_deg), concrete_atoms(), NO_ORDERS)
 
 
-IDLE = None  # set below, after command exists
-
-
 def box_map(cells: dict[tuple[int, int], str], name: str = "test", legend: str = "",
             room: tuple[int, int, int, int] = (1, 1, 30, 30)) -> MapPlanes:
     """A map that is solid except one open room (x0, y0, x1, y1 inclusive) and the given cells."""
@@ -33,4 +30,4 @@ def box_map(cells: dict[tuple[int, int], str], name: str = "test", legend: str =
     return map_from_text(text, source=name)
 
 
-IDLE = command()
+IDLE = command()  # no button: the player stands still

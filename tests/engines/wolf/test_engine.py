@@ -78,8 +78,9 @@ def test_exact_turn_over_a_decision(engine: WolfEngine) -> None:
     assert obs.pose.angle_deg == 37
     obs = engine.step(command(Button.TURN_RIGHT, turn_deg=-50.0), 8)
     assert obs.pose.angle_deg == 347
-    assert exact_turn_schedule(37.4, 8) == [4, 5, 5, 5, 4, 5, 5, 4] or sum(exact_turn_schedule(37.4, 8)) == 37
-    assert sum(exact_turn_schedule(-50, 8)) == -50
+    schedule = exact_turn_schedule(37.4, 8)
+    assert sum(schedule) == 37 and set(schedule) == {4, 5}  # as even as whole degrees allow
+    assert sum(exact_turn_schedule(-50, 8)) == -50 and exact_turn_schedule(0.4, 8) == [0] * 8
 
 
 def test_binary_turn_rate(engine: WolfEngine) -> None:

@@ -82,6 +82,14 @@ def test_a_map_without_an_elevator_is_refused() -> None:
         setup_level(box_map({(3, 3): ">"}), 2, 0)
 
 
+def test_a_map_open_at_its_edge_is_refused() -> None:
+    planes = box_map({(3, 3): ">", (6, 6): "S"})
+    plane0 = list(planes.plane0)
+    plane0[5 * 64] = plane0[5 * 64 + 1]  # a floor on the west edge
+    with pytest.raises(MapFormatError, match="open at its edge"):
+        setup_level(type(planes)(planes.name, tuple(plane0), planes.plane1), 2, 0)
+
+
 def test_difficulty_tiers_spawn_only_at_their_skill() -> None:
     legend = "  m: guard stand east medium\n  H: guard stand east hard"
     planes = box_map({(3, 3): ">", (6, 6): "S", (5, 5): "4", (7, 7): "m", (9, 9): "H"}, legend=legend)

@@ -112,7 +112,7 @@ class PlayerInfo:
     area: int  # floor area number of the player's tile (-1 when not a floor)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)  # holds numpy arrays: compare fields, not objects
 class TileGrid:
     """The level's tiles, each array (64, 64) indexed [row, column].
 
@@ -146,7 +146,7 @@ class UseTarget:
     elevator_ok: bool  # a switch faced east or west (USE would end the level)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)  # holds numpy arrays: compare fields, not objects
 class WolfDetail:
     """The engine-specific payload of an Observation (Observation.detail).
 

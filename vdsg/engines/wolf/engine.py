@@ -4,7 +4,9 @@ Construct with a map number (1-based slot of the map file), an optional data dir
 user's own MAPHEAD/GAMEMAPS (and VSWAP), a difficulty 0..3 and an optional timeout in tics; then
 `reset(seed)`, `step(command, tics)` as often as wanted, `close()`. Each step runs exactly `tics`
 single-tic world updates holding the command (fewer only when the episode ends inside them) and
-renders one frame. Death ends the episode (DIED): the level is not restarted.
+renders one frame. Death ends the episode (DIED): the level is not restarted. The seed sets
+RndT's starting index (seed mod 256; the original takes it from the clock), the only randomness
+of the world, so one seed always plays the same episode for the same commands.
 """
 
 from __future__ import annotations

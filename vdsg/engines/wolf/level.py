@@ -83,8 +83,17 @@ def _clear_ambush_markers(world: World) -> None:
         world.plane0[i] = code
 
 
+def _check_enclosed(planes: MapPlanes) -> None:
+    """Rays and walkers rely on a solid rim: an open edge tile is a map error."""
+    for i, code in enumerate(planes.plane0):
+        y, x = divmod(i, MAPSIZE)
+        if (x in (0, MAPSIZE - 1) or y in (0, MAPSIZE - 1)) and code >= AREATILE:
+            raise MapFormatError(f"map `{planes.name}` is open at its edge (column {x}, row {y})")
+
+
 def setup_level(planes: MapPlanes, difficulty: int, seed: int, slot: int = 0) -> World:
     """A fresh World for one level at `difficulty` 0..3, its RndT index set from `seed`."""
+    _check_enclosed(planes)
     world = World(planes.name, list(planes.plane0), list(planes.plane1), difficulty, seed)
     world.map_slot = slot
     _load_tiles(world)

@@ -28,7 +28,7 @@ from .world import Actor, Static, World
 ROWS = np.arange(VIEW_HEIGHT, dtype=np.int64)[:, None]
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)  # holds numpy arrays: compare fields, not objects
 class ColumnTeacher:
     """Per column of the frame (index 0 = left edge), from the renderer itself.
 
@@ -49,7 +49,7 @@ class ColumnTeacher:
     sprite_distance: np.ndarray
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)  # holds numpy arrays: compare fields, not objects
 class Frame:
     image: np.ndarray  # (200, 320, 3) uint8
     teacher: ColumnTeacher
