@@ -103,7 +103,7 @@ def _preflight(config: RunConfig) -> None:
     """Build the run once here, so a bad WAD, map, skill or resolution is one line and exit 2,
     not the same failure in every worker."""
     built = build_run(config, record_path=None, console=Console("quiet", io.StringIO()))
-    built.engine.close()
+    built.close()
 
 
 def _out_dir(out: str | None) -> Path:
