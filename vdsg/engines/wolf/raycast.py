@@ -44,9 +44,9 @@ class Cast:
     spotvis: np.ndarray  # (4096,) bool, index y*64 + x
 
 
-def _codes_for_cast(world: World) -> tuple[np.ndarray, tuple[float, float, float, float] | None]:
+def _codes_for_cast(world: World, tilemap: np.ndarray) -> tuple[np.ndarray, tuple[float, float, float, float] | None]:
     """The tile codes rays test, and the moving pushwall's box (x0, y0, x1, y1) if one moves."""
-    codes = np.frombuffer(bytes(world.tilemap), dtype=np.uint8)
+    codes = tilemap
     if not world.pwall_state:
         return codes, None
     codes = codes.copy()
@@ -92,26 +92,24 @@ class _Rays:
         of y = const lines, for the given columns.
 
         Crossing k of a ray is at t0 + k*|1/d|; the tile it enters is e0 + k*sign(d) on the crossed
-        axis and floor(o0 + t*d') on the other. Indices are meaningful up to a ray's hit (beyond
-        the solid map border they may be anything); lookups use `take(..., mode="clip")`.
+        axis and floor(o0 + t*d') on the other. Both axes are computed at once (axis 0 of the
+        stacked arrays). Indices are meaningful up to a ray's hit (beyond the solid map border
+        they may be anything); lookups use `take(..., mode="clip")`.
         """
-        k = np.arange(count, dtype=np.float64)[None, :]
-        halves = []
-        for o, p, d, dp, inv, swap in ((self.vx, self.vy, self.dx[cols], self.dy[cols], self.inv_dx[cols], False),
-                                       (self.vy, self.vx, self.dy[cols], self.dx[cols], self.inv_dy[cols], True)):
-            positive = d > 0
-            sign = np.where(positive, 1.0, -1.0)
-            t0 = (np.floor(o) + positive - o) * inv
-            dt = np.abs(inv)
-            t = t0[:, None] + k * dt[:, None]
-            entered = (np.floor(o) + sign)[:, None] + k * sign[:, None]
-            other = np.floor((p + t0 * dp)[:, None] + k * (dt * dp)[:, None])
-            np.clip(other, -1, MAPSIZE, out=other)
-            index = entered * MAPSIZE + other if swap else other * MAPSIZE + entered
-            halves.append((t, index))
-        t = np.concatenate((halves[0][0], halves[1][0]), axis=1)
-        index = np.concatenate((halves[0][1], halves[1][1]), axis=1).astype(np.int64)
-        return t, index
+        k = np.arange(count, dtype=np.float64)
+        d = np.stack((self.dx[cols], self.dy[cols]))  # crossing x lines uses dx, y lines dy
+        inv = np.stack((self.inv_dx[cols], self.inv_dy[cols]))
+        origin = np.array([[self.vx], [self.vy]])
+        sign = np.where(d > 0, 1.0, -1.0)
+        start = np.floor(origin)
+        t0 = (start + (d > 0) - origin) * inv
+        dt = np.abs(inv)
+        t = t0[..., None] + k * dt[..., None]  # (2, n, count)
+        entered = (start + sign)[..., None] + k * sign[..., None]
+        other = np.floor((origin[::-1] + t0 * d[::-1])[..., None] + k * (dt * d[::-1])[..., None])
+        np.clip(other, -1, MAPSIZE, out=other)
+        index = np.concatenate((other[0] * MAPSIZE + entered[0], entered[1] * MAPSIZE + other[1]), axis=1)
+        return np.concatenate((t[0], t[1]), axis=1), index.astype(np.int64)
 
 
 def _nonzero(d: np.ndarray) -> np.ndarray:
@@ -155,8 +153,8 @@ def _door_hits(rays: _Rays, cols: np.ndarray, t: np.ndarray, index: np.ndarray, 
 
 
 def cast_view(world: World, view: View) -> Cast:
-    codes, box = _codes_for_cast(world)
     tilemap = np.frombuffer(bytes(world.tilemap), dtype=np.uint8)
+    codes, box = _codes_for_cast(world, tilemap)
     doors = (np.array([d.vertical for d in world.doors] + [False], bool),
              np.array([d.position for d in world.doors] + [0], np.int64))
     rays = _Rays(view.x / 65536, view.y / 65536, np.radians(view.angle) + ANGLE_OFFSET)

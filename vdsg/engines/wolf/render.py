@@ -21,7 +21,7 @@ from .projection import (
 )
 from .raycast import KIND_DOOR, KIND_NAMES, Cast
 from .statinfo import PICKUP_CLASS, STATIC_TYPES
-from .textures import CEILING_TEXEL, COLUMN_ENTRIES, FLOOR_TEXEL, Textures
+from .textures import CEILING_TEXEL, COLUMN_ENTRIES, FLOOR_TEXEL, Textures, unpack_rgb
 from .visibility import current_view, update_visibility
 from .world import Actor, Static, World
 
@@ -95,14 +95,20 @@ def _wall_texel_table() -> np.ndarray:
     return table.astype(np.int32)
 
 
-WALL_TEXEL = _wall_texel_table()
+WALL_TEXEL_T = np.ascontiguousarray(_wall_texel_table().T)  # [row, half-height]
 
 
 def _draw_walls(world: World, cast: Cast, textures: Textures, heights: np.ndarray, atlas: np.ndarray) -> np.ndarray:
-    """The frame with walls, ceiling and floor: one gather from the atlas."""
+    """The frame with walls, ceiling and floor, gathered from the atlas (only the rows walls reach)."""
     half = np.minimum(heights >> 3, MAXSCALE)
     base = ((_pages(world, cast, textures) * 64 + cast.texture_column) * COLUMN_ENTRIES).astype(np.int32)
-    return atlas.take(base[None, :] + WALL_TEXEL[half].T)
+    reach = int(half.max())
+    r0, r1 = max(HORIZON - reach, 0), min(HORIZON + reach, VIEW_HEIGHT)
+    canvas = np.empty((VIEW_HEIGHT, VIEW_WIDTH), atlas.dtype)
+    canvas[:r0] = atlas[CEILING_TEXEL]  # texel 64 of page 0, column 0 is the ceiling colour
+    canvas[r1:] = atlas[FLOOR_TEXEL]
+    canvas[r0:r1] = atlas.take(base[None, :] + WALL_TEXEL_T[r0:r1, half])
+    return canvas
 
 
 def _rotation(actor: Actor, view: View, viewx: int) -> int:
@@ -190,7 +196,7 @@ def render(world: World, textures: Textures, atlas: np.ndarray) -> Frame:
     for sprite in _collect_sprites(world, view, cast.spotvis, textures):
         if _draw_sprite(canvas, sprite, heights, teacher):
             drawn.add(sprite[2])
-    image = canvas.view(np.uint8).reshape(VIEW_HEIGHT, VIEW_WIDTH, 3)
+    image = unpack_rgb(canvas)
     tiles = np.maximum(cast.tile, 0)
     column_teacher = ColumnTeacher(
         hit_kind=tuple(KIND_NAMES[k] for k in cast.kind.tolist()),

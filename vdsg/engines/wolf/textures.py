@@ -5,7 +5,7 @@ Wall pages follow SetupWalls: code c uses page 2(c-1) on faces along x (north/so
 +0/+1 normal door, +2/+3 door frame, +4/+5 elevator door, +6/+7 locked door. Pages are RGB, column-major like
 VSWAP (texel column*64 + row); `atlas` appends the ceiling and floor colour to every texture
 column (66 entries a column) so the renderer draws a whole frame with one gather. Images are
-numpy arrays of 3-byte RGB items (dtype V3), sprites (64, 64) indexed [column, row] with opaque masks.
+packed RGB uint32 arrays (R | G<<8 | B<<16), sprites (64, 64) indexed [column, row] with opaque masks.
 """
 
 from __future__ import annotations
@@ -25,14 +25,23 @@ GENERATED_DOORWALL = 2 * MAX_WALL_CODE  # 126: door pages follow the 63 wall cod
 SPRITE_STAT_0 = 2
 
 
-RGB = np.dtype("V3")
 COLUMN_ENTRIES = 66  # 64 texels, then the ceiling colour (64) and the floor colour (65)
 CEILING_TEXEL, FLOOR_TEXEL = 64, 65
 
 
 def pack_rgb(rgb: np.ndarray) -> np.ndarray:
-    """(..., 3) uint8 -> (...) of 3-byte RGB items."""
-    return np.ascontiguousarray(rgb, dtype=np.uint8).view(RGB)[..., 0]
+    """(..., 3) uint8 -> (...) uint32 packed R | G << 8 | B << 16 (gathers of 4-byte items are fast)."""
+    rgb = np.asarray(rgb, dtype=np.uint32)
+    return rgb[..., 0] | (rgb[..., 1] << 8) | (rgb[..., 2] << 16)
+
+
+def unpack_rgb(packed: np.ndarray) -> np.ndarray:
+    """(H, W) packed uint32 -> (H, W, 3) uint8, contiguous."""
+    out = np.empty(packed.shape + (3,), np.uint8)
+    channels = packed.view(np.uint8).reshape(packed.shape + (4,))
+    for k in range(3):  # one plane at a time: long inner loops, far faster than a 3-byte strided copy
+        out[..., k] = channels[..., k]
+    return out
 
 
 class Textures:
