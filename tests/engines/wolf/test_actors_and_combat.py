@@ -220,3 +220,27 @@ def test_walking_backwards_onto_an_item_does_not_take_it() -> None:
     for _ in range(40):
         run_tic(world, TicInput(controly=35))  # backing east over it
     assert not static.taken
+
+
+@pytest.mark.parametrize("kind", ["guard", "officer", "ss", "mutant", "dog", "hans", "gretel"])
+def test_every_enemy_kind_wakes_attacks_and_dies(kind: str) -> None:
+    from vdsg.engines.wolf.actors import spawn_boss
+
+    world = arena(player=(5, 10), angle=0)
+    if kind in ("hans", "gretel"):
+        enemy = spawn_boss(world, kind, 11, 10, 4)
+    elif kind == "dog":
+        enemy = spawn_patrol(world, kind, 11, 10, 2)
+    else:
+        enemy = spawn_stand(world, kind, 11, 10, 2)
+    for _ in range(400):
+        run_tic(world, IDLE)
+        if world.game.health < 100:
+            break
+    assert enemy.flags & FL_ATTACKMODE and world.game.health < 100  # it noticed and hurt the player
+    damage_actor(world, enemy, 5000)
+    for _ in range(80):
+        run_tic(world, IDLE)
+    assert enemy.state.phase == "dead" and world.game.killcount == 1
+    if kind in ("hans", "gretel"):
+        assert any(s.item == "gold_key" for s in world.statics)
