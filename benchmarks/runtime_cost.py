@@ -1,7 +1,7 @@
 """The runtime's own cost per decision on DOOM E1M1, and a full decision against a bare engine step.
 
     .venv/bin/python benchmarks/runtime_cost.py [--decisions N] [--block B] [--stage-decisions M]
-                                                [--resolution 320x240] [--skill 3] [--records DIR]
+                                                [--resolution 320x240] [--skill 3] [--no-eye] [--records DIR]
 
 Goals (issue 3): (c) the runtime's cost per decision, excluding the engine's own step, median under
 1 ms; median(b)/median(a), a full decision over a bare engine step, under 1.3x.
@@ -312,7 +312,7 @@ def instrument_stages(stages: StageClock) -> Callable[[Any], None]:
         ref.desk.standing = stages.timed("order desk", ref.desk.standing)
         ref._apply_inbox = stages.timed("order desk", ref._apply_inbox)
         for sense in ref.senses:
-            sense.observe = stages.timed("senses", sense.observe)
+            sense.observe = stages.timed(f"sense: {sense.name}", sense.observe)
 
     return instrument
 
@@ -349,7 +349,11 @@ def report_main(bare: BareEngine, replay: ReplayEngine, proxies: list[TimedEngin
 
 
 def report_stages(stages: StageClock, runtime: list[float]) -> list[dict]:
-    names = sorted(stages.parents, key=lambda n: STAGE_ORDER.index(n) if n in STAGE_ORDER else len(STAGE_ORDER))
+    def place(name: str) -> int:
+        name = "senses" if name.startswith("sense: ") else name
+        return STAGE_ORDER.index(name) if name in STAGE_ORDER else len(STAGE_ORDER)
+
+    names = sorted(stages.parents, key=place)
     rows = []
     total_mean = statistics.fmean(runtime)
     for name in names:
@@ -412,10 +416,12 @@ def main() -> None:
     parser.add_argument("--stage-decisions", type=int, default=1500, help="decisions in the stage pass (default 1500)")
     parser.add_argument("--resolution", default="320x240")
     parser.add_argument("--skill", type=int, default=3)
+    parser.add_argument("--no-eye", action="store_true", help="build the runs without the eye (as `vdsg play --no-eye`)")
     parser.add_argument("--records", metavar="DIR", help="where the runs' records go (default: a temporary folder)")
     parser.add_argument("--json", action="store_true", help="also print the figures as one JSON object")
     args = parser.parse_args()
-    cfg = RunConfig(engine="doom", map="E1M1", skill=args.skill, resolution=args.resolution, timeout_s=180.0)
+    cfg = RunConfig(engine="doom", map="E1M1", skill=args.skill, resolution=args.resolution, timeout_s=180.0,
+                    eye=not args.no_eye)
     with tempfile.TemporaryDirectory(prefix="vdsg-runtime-cost-") as tmp:
         records = Path(args.records) if args.records else Path(tmp)
         records.mkdir(parents=True, exist_ok=True)
