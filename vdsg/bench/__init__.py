@@ -1,4 +1,5 @@
-"""`vdsg bench`'s parts: the parallel runner (runner.py), what one worker does (worker.py), and the per-episode table and summary (table.py)."""
+"""`vdsg bench`'s parts: the pool of workers (runner.py), what one worker does (worker.py),
+and the per-episode table and summary (table.py)."""
 
 from vdsg.bench.runner import BenchResult, Episode, episodes_for, play_episode, run_bench
 from vdsg.bench.table import Death, Row, format_summary, format_table, progress_line, summarise
