@@ -1,0 +1,105 @@
+"""The targets a Wolfenstein route can go to: the elevator switch, the keys on the map, wanted pickups.
+
+Each becomes a `route.Target` whose cells are where the body must stand:
+- the elevator: the tile beside the switch wall to its west (face east) or east (face west), since
+  Cmd_Use throws the switch only when it is faced east or west; the aim is the switch itself;
+- a key or a pickup: the free tiles beside it from which a straight step enters its tile, aiming at
+  it — walking at a bonus from the next tile brings it into the grab window (less than a tile ahead
+  of the eye), whereas arriving on its tile from the side may not.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Sequence
+
+import numpy as np
+
+from vdsg.engines.wolf.constants import ELEVATORTILE
+from vdsg.engines.wolf.detail import StaticInfo, TileGrid, tile_centre
+from vdsg.navigator.grid import DIRECTIONS
+from vdsg.navigator.pickups import Pickup
+from vdsg.navigator.route import Target
+from vdsg.navigator.wolf_grid import WolfGrid
+
+KEY_ITEMS = {"gold_key": "gold", "silver_key": "silver"}
+
+
+@dataclass(frozen=True)
+class ElevatorStand:
+    """An elevator switch and where to stand to throw it: (tile, the heading to face in degrees)."""
+
+    switch: tuple[int, int]
+    stands: tuple[tuple[tuple[int, int], float], ...]
+
+
+@dataclass(frozen=True)
+class MapKey:
+    colour: str
+    static_id: int
+    tile: tuple[int, int]
+
+
+def exit_targets(wg: WolfGrid, tiles: TileGrid) -> list[Target]:
+    """One target per unthrown elevator switch with a free tile beside it to the west or east."""
+    targets = []
+    for column, row in tiles.elevator_switches:
+        if int(tiles.wall_code[row, column]) != ELEVATORTILE:
+            continue  # thrown already
+        stands = tuple(((column + side, row), heading) for side, heading in ((-1, 0.0), (1, 180.0))
+                       if _standable(wg, column + side, row))
+        if not stands:
+            continue
+        cells = np.array([wg.flat_of_tile(*tile) for tile, _ in stands], dtype=np.int64)
+        point = tile_centre(column, row)
+        targets.append(Target("exit", ("exit", (column, row)), cells, "the elevator", point, aim=point,
+                              payload=ElevatorStand((column, row), stands)))
+    return targets
+
+
+def map_keys(statics: Sequence[StaticInfo]) -> list[MapKey]:
+    """The keys lying on the map (not taken), in the engine's order."""
+    return [MapKey(KEY_ITEMS[s.item], s.id, s.tile) for s in statics if s.item in KEY_ITEMS and not s.taken]
+
+
+def key_targets(wg: WolfGrid, keys: Sequence[MapKey]) -> dict[str, Target]:
+    """One target per key colour (the first key of that colour)."""
+    targets: dict[str, Target] = {}
+    for key in keys:
+        if key.colour not in targets:
+            point = tile_centre(*key.tile)
+            targets[key.colour] = Target("key", ("key", key.colour, key.static_id), cells_to_take(wg, *key.tile),
+                                         f"the {key.colour} key", point, aim=point, payload=key)
+    return targets
+
+
+def pickup_target(wg: WolfGrid, pickup: Pickup) -> Target:
+    """A wanted pickup; its cache key includes its tile, so a moved (re-dropped) item gets a new route."""
+    column, row = wg.tile_of_point(pickup.x, pickup.y)
+    where = wg.flat_of_point(pickup.x, pickup.y)
+    cells = cells_to_take(wg, column, row) if where is not None else np.zeros(0, np.int64)
+    point = (float(pickup.x), float(pickup.y))
+    return Target("pickup", ("pickup", pickup.id, where), cells, f"the {pickup.name}", point, aim=point,
+                  payload=pickup)
+
+
+def cells_to_take(wg: WolfGrid, column: int, row: int) -> np.ndarray:
+    """Free, non-door tiles beside (column, row) with a straight move into it (flat cells)."""
+    grid = wg.grid
+    into = grid.flat(wg.cell_of_tile(column, row))
+    cells = []
+    for d, (dx, dy) in enumerate(DIRECTIONS):
+        if dx and dy:
+            continue
+        here = into - int(grid.offsets[d])  # the neighbour from which direction d enters the item's tile
+        c = grid.unflat(here)
+        if grid.inside(c.ix, c.iy) and grid.edges[d, c.iy, c.ix] and wg.door_at(here) is None:
+            cells.append(here)
+    return np.array(sorted(cells), dtype=np.int64)
+
+
+def _standable(wg: WolfGrid, column: int, row: int) -> bool:
+    if not (0 <= column < wg.grid.nx and 0 <= row < wg.grid.ny):
+        return False
+    cell = wg.cell_of_tile(column, row)
+    return bool(wg.grid.free[cell.iy, cell.ix]) and wg.door_at(wg.grid.flat(cell)) is None
