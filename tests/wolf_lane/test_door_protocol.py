@@ -11,7 +11,8 @@ from vdsg.engines.base import Outcome
 from vdsg.engines.wolf import UNITS, DoorInfo, TileGrid
 from vdsg.engines.wolf.detail import tile_centre
 from vdsg.lanes.wolf import door_tally_of_record
-from vdsg.navigator.wolf_ahead import look_ahead
+from vdsg.navigator.sightline import pull_string
+from vdsg.navigator.wolf_ahead import look_ahead, pull_body
 from vdsg.navigator.wolf_grid import WolfGrid, wolf_body
 from vdsg.navigator.wolf_use import UseButton, facing, facing_tile
 
@@ -21,10 +22,13 @@ HERE = (5, 5)
 EAST, NORTH, WEST, SOUTH = 0.0, 90.0, 180.0, 270.0
 
 
-def tiles(doors: dict[tuple[int, int], int] = {}, switch: tuple[int, int] | None = None) -> TileGrid:
-    """An open 64×64 floor inside a border of walls, with the given door tiles and switch."""
+def tiles(doors: dict[tuple[int, int], int] = {}, switch: tuple[int, int] | None = None,
+          walls: tuple[tuple[int, int], ...] = ()) -> TileGrid:
+    """An open 64×64 floor inside a border of walls, with the given door tiles, switch and walls."""
     wall = np.zeros((64, 64), np.uint8)
     wall[0, :] = wall[-1, :] = wall[:, 0] = wall[:, -1] = 1
+    for column, row in walls:
+        wall[row, column] = 1
     door_id = np.full((64, 64), -1, np.int8)
     for (column, row), number in doors.items():
         door_id[row, column] = number
@@ -118,6 +122,23 @@ def test_the_look_ahead_stops_in_front_of_a_shut_door_then_turns_presses_and_wai
     assert (wait.mode, wait.wait) == ("door-wait", True)
     wg, through = ahead_at("open", EAST, pilot=(6, 5))
     assert through.mode == "walk" and wg.tile_of_point(*through.waypoint)[0] > 7
+
+
+def test_an_open_door_is_walked_through_close_to_its_middle_line():
+    # A wall along x = 7 with an open door at (7, 5); the pilot in front of it, near the tile's
+    # south edge: its box would catch the wall (7, 6) on a straight line to a far waypoint.
+    wall = tuple((7, row) for row in range(1, 63) if row != 5)
+    grid = tiles({(7, 5): 0}, walls=wall)
+    wg = WolfGrid(grid, [door((7, 5), "open")], wolf_body(UNITS))
+    path = [wg.flat_of_tile(x, 5) for x in range(6, 12)]
+    edges = wg.grid.passable_edges(0)
+    off_middle = (6.5, -5.84)  # 0.34 south of the door's middle line
+    assert pull_string(wg.grid, edges, off_middle, path) == len(path) - 1  # a point would go straight on
+    assert pull_body(wg, edges, off_middle, path) == 0  # not even the door tile in a straight slide
+    doors = {0: door((7, 5), "open")}
+    ahead = look_ahead(wg, doors, edges, path, off_middle, (6, 5), EAST)
+    assert ahead.mode == "walk" and ahead.waypoint == tile_centre(7, 5)  # so: the door's middle first
+    assert pull_body(wg, edges, (6.5, -5.5), path) == len(path) - 1  # on the middle line: straight through
 
 
 CORRIDOR = ("##########", "#>..|...S#", "##########")

@@ -21,18 +21,19 @@ for _d, (_dx, _dy) in enumerate(DIRECTIONS):
     _DIR_OF_STEP[(_dy + 1) * 3 + (_dx + 1)] = _d
 
 
-def walkable_lines(grid: Grid, edges: np.ndarray, start: tuple[float, float],
-                   ends: np.ndarray) -> np.ndarray:
+def walkable_lines(grid: Grid, edges: np.ndarray, start, ends: np.ndarray) -> np.ndarray:
     """For each end point (k, 2), whether the straight line from `start` to it is walkable.
 
-    `edges` is the planner's (8, N) passable-edge array.
+    `start` is one point (x, y), or one start per end (k, 2). `edges` is the planner's (8, N)
+    passable-edge array.
     """
     ends = np.asarray(ends, dtype=np.float64).reshape(-1, 2)
     if ends.shape[0] == 0:
         return np.zeros(0, dtype=bool)
-    sx, sy = start
+    starts = np.broadcast_to(np.asarray(start, dtype=np.float64).reshape(-1, 2), ends.shape)
+    sx, sy = starts[:, 0:1], starts[:, 1:2]
     spacing = grid.cell / 2.0
-    lengths = np.hypot(ends[:, 0] - sx, ends[:, 1] - sy)
+    lengths = np.hypot(ends[:, 0] - starts[:, 0], ends[:, 1] - starts[:, 1])
     samples = int(math.ceil(float(lengths.max()) / spacing)) + 1
     t = np.minimum(np.arange(samples + 1)[None, :] * spacing / np.maximum(lengths, 1e-9)[:, None], 1.0)
     px = sx + t * (ends[:, 0:1] - sx)
