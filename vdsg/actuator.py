@@ -19,6 +19,7 @@ from vdsg.facts import Arm, Enemy, Facts, Pickup, best_health, relative_bearing
 from vdsg.spec import BUTTONS, Button, Goal, SLOT_OF, select_button
 from vdsg.spec.mask import ButtonVector
 
+ROUTED_GOALS = (Goal.EXPLORE, Goal.HEAL, Goal.RESUPPLY)  # the goals whose movement the route decides
 MAX_TURN_DEG = 120.0  # per decision; a person's flick, and enough to face any waypoint in two
 
 
@@ -72,6 +73,7 @@ class Steer:
     use_now: bool = False
     target: str = ""  # a stable identity of the route's target, for the console
     wait: bool = False  # hold still (riding a lift, or one is on its way)
+    pausing: bool = False  # the next step is a door or a lift: progress is expected to stall
 
 
 class Router(Protocol):
@@ -84,9 +86,15 @@ class Router(Protocol):
 
 
 class Escape(Protocol):
-    """The stuck rule's escape as the actuator sees it: while active it dictates the movement."""
+    """The stuck rule's escape as the actuator sees it: while active it dictates the movement.
 
-    def motion(self, facts: Facts) -> tuple[Motion, str] | None: ...
+    `motion` is called every decision (so the rule sees every step); it returns the escape's
+    movement and sentence only when one is on and `allowed`. `executed` is told what was asked.
+    """
+
+    def reset(self) -> None: ...
+    def motion(self, facts: Facts, allowed: bool) -> tuple[Motion, str] | None: ...
+    def executed(self, motion: Motion, facts: Facts, judged: bool = True) -> None: ...
 
 
 @dataclass(frozen=True)
@@ -112,14 +120,23 @@ class Actuator:
         self._dodge_side = 1.0
         self._scan_side = 1.0
         self._last_pose = None
+        self._pausing = False
+        if self.escape is not None:
+            self.escape.reset()
 
     def act(self, goal: Goal, facts: Facts, admission: Admission) -> Actuation:
+        self._pausing = False
         motion, target, detail, key = self._behave(goal, facts, admission)
-        if goal is not Goal.ATTACK and goal is not Goal.DODGE and self.escape is not None:
-            escaping = self.escape.motion(facts)
+        if self.escape is not None:
+            # A fight or a dodge keeps its own footwork; everything else yields to an escape.
+            escaping = self.escape.motion(facts, allowed=goal not in (Goal.ATTACK, Goal.DODGE))
+            routed = goal in ROUTED_GOALS and not self._pausing
             if escaping is not None:
-                motion, detail = escaping
+                moved, detail = escaping
+                motion = replace(moved, use=motion.use)
                 key = f"escape|{detail}"
+                routed = True
+            self.escape.executed(motion, facts, judged=routed)
         self._last_pose = facts.pose
         return Actuation(motion.buttons(), motion, target, detail, key)
 
@@ -178,9 +195,12 @@ class Actuator:
     def _dodge(self, f: Facts) -> tuple[Motion, str, str, str]:
         if f.threats:
             t = min(f.threats, key=lambda t: t.eta_tics)
-            side = self._open_side(f)
+            away = math.radians(t.away_bearing_deg)
+            seen = f.visible_enemies()
+            aim = seen[0].bearing_deg if seen else 0.0  # keep facing the fight while stepping aside
             target = f"{t.kind} {self.units.metres(t.distance):.1f} m {_side(t.bearing_deg)}"
-            return Motion(0.0, side, t.bearing_deg), target, "", f"threat {t.id}"
+            motion = Motion(_full(math.cos(away)), _full(math.sin(away)), aim)
+            return motion, target, f"stepping {_side(t.away_bearing_deg)} off its line", f"threat {t.id}"
         side = self._dodge_side
         self._dodge_side = -side
         return Motion(0.0, side, 0.0), "no projectile seen", "side-stepping", "none"
@@ -222,6 +242,7 @@ class Actuator:
                 return self._wander(f), "no route: heading for the deepest open space", "wander"
             return self._head_for(f, (pickup.x, pickup.y)), f"straight for the {pickup.name}", "straight"
         steer = self.router.steer(f, goal, pickup)
+        self._pausing = steer.pausing or steer.wait
         key = f"route|{steer.target}"
         if steer.wait:
             return replace(self._brake(f), use=steer.use_now), steer.reason, key
@@ -268,6 +289,11 @@ class Actuator:
             return self._dodge_side
         half = len(profile) // 2
         return 1.0 if sum(profile[:half]) >= sum(profile[half:]) else -1.0
+
+
+def _full(component: float) -> float:
+    """A movement component as a button: run one way, run the other, or not at all."""
+    return 1.0 if component > 0.38 else -1.0 if component < -0.38 else 0.0
 
 
 def _side(bearing: float) -> str:

@@ -188,6 +188,9 @@ class Referee:
         for sense in self.senses:
             reading = sense.observe(obs, facts, act.motion)
             if reading is not None:
+                said = reading.pop("say", None)
+                if said:
+                    self.console.say(obs.tic / self.engine.units.tics_per_second, said, event="sense", sense=sense.name)
                 readings[sense.name] = reading
         line = {
             "type": "decision",

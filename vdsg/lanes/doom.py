@@ -8,6 +8,8 @@ from vdsg.actuator import Steer
 from vdsg.engines.base import Observation, Pose
 from vdsg.facts import Facts, Pickup
 from vdsg.lanes import Lane
+from vdsg.lanes.senses import DoomTeacherAdapter, EyeSense, MotionSense
+from vdsg.navigator.door_rays import DoorRays
 from vdsg.navigator import pickups as nav_pickups
 from vdsg.navigator.grid import key_mask
 from vdsg.navigator.navigator import Navigator
@@ -29,7 +31,8 @@ class NavRouter:
         plan = self.nav.plan(facts.pose.x, facts.pose.y, facts.pose.angle_deg, wanted=wanted, now_tic=facts.tic)
         self.last_plan = plan
         reason = plan.reason if not plan.notes else f"{plan.reason} ({'; '.join(plan.notes)})"
-        return Steer(plan.waypoint, reason, plan.use_now, f"{plan.target_kind}:{plan.target_id}", plan.wait)
+        return Steer(plan.waypoint, reason, plan.use_now, f"{plan.target_kind}:{plan.target_id}", plan.wait,
+                     pausing=plan.target_kind in ("door", "lift"))
 
 
 class DoomLaneSituation:
@@ -91,5 +94,13 @@ def doom_lane(cfg, engine) -> Lane:
         report.set_reachability(lambda pickup_id: pickup_id not in nav.memory.given_up)
     situation = DoomLaneSituation(report, nav)
     header = {"navigator": None if nav is None else navigator_header(nav)}
-    return Lane(situation=situation, router=NavRouter(nav) if nav else None, header=header,
-                extras={"navigator": nav})
+    motion = MotionSense(engine.units, nav)
+    senses: list = [motion]
+    if cfg.eye:
+        rays = None
+        if nav is not None:
+            door_rays = DoorRays(nav.map, list(nav.features.doors), engine.units.player_radius + 8.0)
+            rays = door_rays.along
+        senses.append(EyeSense(engine.units, DoomTeacherAdapter(engine.units, rays), odometer=motion.odometer))
+    return Lane(situation=situation, router=NavRouter(nav) if nav else None, escape=motion,
+                senses=tuple(senses), header=header, extras={"navigator": nav})
