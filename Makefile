@@ -23,5 +23,8 @@ play: $(STAMP)
 check-spec: $(STAMP)
 	$(BIN)/vdsg check-spec
 
+bench: $(STAMP)
+	$(BIN)/vdsg bench --engine doom --map E1M1 --skill 3 --seeds 10
+
 clean:
 	rm -rf $(VENV) build *.egg-info

@@ -69,12 +69,17 @@ class Console:
         self.stream.flush()
 
 
+def _n(value: Any) -> str:
+    """A count for a sentence; `unknown` where the engine never said."""
+    return "unknown" if value is None else f"{value:.0f}"
+
+
 def format_summary(s: Mapping[str, Any]) -> str:
     lines = [
-        f"outcome: {s.get('outcome')} after {s.get('decisions')} decisions, {s.get('game_time_s', 0):.1f} s of game time",
-        f"damage dealt {s.get('damage_dealt', 0):.0f} ({s.get('shots_on_target', 0):.0f} shots on target), "
-        f"damage taken {s.get('damage_taken', 0):.0f}, health at the end {s.get('health_end', 0):.0f}",
-        f"kills on the map {s.get('kills_map', 0):.0f} (the engine's count: it includes monsters killing each other)",
+        f"outcome: {s.get('outcome')} after {s.get('decisions')} decisions, {s.get('game_time_s') or 0:.1f} s of game time",
+        f"damage dealt {_n(s.get('damage_dealt'))} ({_n(s.get('shots_on_target'))} shots on target), "
+        f"damage taken {_n(s.get('damage_taken'))}, health at the end {_n(s.get('health_end'))}",
+        f"kills on the map {_n(s.get('kills_map'))} (the engine's count: it includes monsters killing each other)",
     ]
     death = s.get("death")
     if death:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import signal
 import sys
 import threading
 from pathlib import Path
@@ -61,20 +62,24 @@ def config_from(args: argparse.Namespace, seed: int | None = None) -> RunConfig:
     )
 
 
-def refuse_unreadable_orders(orders: list[str]) -> None:
-    """An --order the grammar cannot read is a typo: refuse it before any engine starts (exit 2)."""
-    from vdsg.intake import IntakeRefusal, parse_phrase
+def refuse_bad_orders(orders: list[str]) -> None:
+    """--order phrases that intake would refuse (a typo, a contradiction) stop the run before it starts.
 
+    They are taken in order on a fresh desk, exactly as the referee will take them, so a phrase
+    that conflicts with an earlier --order is refused here too, naming it. Exit code 2.
+    """
+    from vdsg.intake import StandingOrders
+
+    desk = StandingOrders()
     for text in orders:
-        try:
-            parse_phrase(text)
-        except IntakeRefusal as refusal:
-            raise IntakeError(f"--order `{text}` refused: {refusal}") from None
+        result = desk.intake(text)
+        if result.refusal is not None:
+            raise IntakeError(f"--order `{text}` refused: {result.refusal}")
 
 
 def run(args: argparse.Namespace) -> int:
     console = Console("json" if args.json else "quiet" if args.quiet else "text")
-    refuse_unreadable_orders(args.order)
+    refuse_bad_orders(args.order)
     record_path = Path(args.record) if args.record else default_path()
     if args.rerun:
         check_writable(Path(args.rerun))
@@ -89,8 +94,20 @@ def run(args: argparse.Namespace) -> int:
             raise
     if args.interactive:
         _read_orders_from_stdin(built.referee)
-    summary = built.play()
+    previous = signal.signal(signal.SIGTERM, _terminate)
+    try:
+        summary = built.play()
+    finally:
+        signal.signal(signal.SIGTERM, previous)
     return EXIT_CODES.get(summary["outcome"], 1)
+
+
+def _terminate(signum, frame) -> None:
+    """SIGTERM ends the run like Ctrl-C: the summary is written and the engine closed.
+
+    ViZDoom's own engine process ignores SIGTERM, so without this it would outlive us.
+    """
+    raise KeyboardInterrupt
 
 
 def check_writable(path: Path) -> None:
