@@ -34,7 +34,8 @@ def test_a_short_episode_on_each_shipped_map_is_recorded_and_audited(tmp_path, m
     assert header["engine"]["map_number"] == map_number and header["units"]["length_unit"] == "tile"
     assert "WolfLaneSituation" in header["stages"]
     nav = header["navigator"]
-    assert nav["exit_reachable_with_map_keys"] and nav["elevator_switches"] and nav["doors"] > 0
+    assert nav["exit_reachable_with_map_keys"] and nav["doors"] > 0
+    assert [e["what"] for e in nav["exits"]] == ["the elevator"]
     assert door_tally_of_record(record) == run.extras["doors"]
     decisions = [l for l in lines if l["type"] == "decision"]
     assert all(l["facts"]["in_hand"] in ("knife", "pistol", "machine_gun", "chaingun") for l in decisions)

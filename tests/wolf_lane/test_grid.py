@@ -206,3 +206,25 @@ def test_a_learned_block_never_covers_a_door_and_the_grid_rebuilds_on_a_new_tile
     nav.update(dataclasses.replace(rooms, grid=dataclasses.replace(rooms.grid, wall_code=walls)))
     assert nav.grid.version > version and not free(nav.wolf_grid, (6, 2))
     assert nav.grid.learned.sum() == 1  # the evidence is kept across the rebuild
+
+
+def test_normal_elevators_come_before_secret_ones(tmp_path):
+    rows = ("##########", "#>.....S##", "#......###", "#....@S###", "##########")
+    with engine_on(tmp_path, rows, legend="  @: floor secret") as engine:
+        d = engine.reset(0).detail
+    nav = WolfNavigator.from_detail(d, UNITS)
+    assert [(t.label, t.payload.switch, t.payload.secret) for t in nav.exit_targets] == [
+        ("the elevator", (7, 1), False), ("the secret elevator", (6, 3), True)]
+    assert nav.plan(d.player.x, d.player.y, d.player.angle_deg).target_label == "the elevator"
+
+
+def test_an_exit_tile_is_walked_onto_and_ends_the_episode(tmp_path):
+    from vdsg.engines.base import Outcome
+
+    from .levels import run_on
+
+    rows = ("########", "#>...X.#", "########")
+    run = run_on(tmp_path / "data", rows)
+    nav = run.extras["navigator"]
+    assert [(t.label, t.key[1]) for t in nav.exit_targets] == [("the exit", (5, 1))]
+    assert run.play()["outcome"] == Outcome.EXIT_REACHED.value

@@ -146,7 +146,7 @@ def navigator_header(nav: WolfNavigator) -> dict:
     return {
         "grid_cells": [int(nav.grid.nx), int(nav.grid.ny)],
         "cell": nav.grid.cell,
-        "elevator_switches": [list(s) for s in check.exits],
+        "exits": [{"tile": list(t.key[1]), "what": t.label} for t in nav.exit_targets],
         "keys_on_map": list(check.keys_on_map),
         "doors": len(nav.doors),
         "locked_doors": sorted({d.lock for d in nav.doors.values() if d.lock not in ("none", "elevator")}),

@@ -240,8 +240,8 @@ class WolfNavigator:
 
         def reachable(keys: int) -> bool:
             return bool(starts) and any(self.router.route(t, starts[0], keys) is not None for t in self.exit_targets)
-        stands = tuple(t.payload for t in self.exit_targets)
-        return ExitCheck(tuple(s.switch for s in stands), stands, reachable(0),
+        where = tuple(t.key[1] for t in self.exit_targets)  # the switch's or the exit tile's (column, row)
+        return ExitCheck(where, tuple(t.payload for t in self.exit_targets), reachable(0),
                          reachable(keys_to_bits(colours)), colours)
 
     def _nowhere(self, x, y, angle, tile, notes, reason, given_up=()) -> Plan:

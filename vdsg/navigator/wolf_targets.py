@@ -2,7 +2,8 @@
 
 Each becomes a `route.Target` whose cells are where the body must stand:
 - the elevator: the tile beside the switch wall to its west (face east) or east (face west), since
-  Cmd_Use throws the switch only when it is faced east or west; the aim is the switch itself;
+  Cmd_Use throws the switch only when it is faced east or west; the aim is the switch itself
+  (normal elevators before secret ones); an exit tile (episode ends) is walked onto;
 - a key or a pickup: the free tiles beside it from which a straight step enters its tile, aiming at
   it — walking at a bonus from the next tile brings it into the grab window (less than a tile ahead
   of the eye), whereas arriving on its tile from the side may not.
@@ -15,7 +16,7 @@ from typing import Sequence
 
 import numpy as np
 
-from vdsg.engines.wolf.constants import ELEVATORTILE
+from vdsg.engines.wolf.constants import ALTELEVATORTILE, AREATILE, ELEVATORTILE
 from vdsg.engines.wolf.detail import StaticInfo, TileGrid, tile_centre
 from vdsg.navigator.grid import DIRECTIONS
 from vdsg.navigator.pickups import Pickup
@@ -23,38 +24,62 @@ from vdsg.navigator.route import Target
 from vdsg.navigator.wolf_grid import WolfGrid
 
 KEY_ITEMS = {"gold_key": "gold", "silver_key": "silver"}
+SECRET_AREA = ALTELEVATORTILE - AREATILE  # the area number TileGrid gives the secret elevator's floor
 
 
 @dataclass(frozen=True)
 class ElevatorStand:
-    """An elevator switch and where to stand to throw it: (tile, the heading to face in degrees)."""
+    """An elevator switch and where to stand to throw it: (tile, the heading to face in degrees).
+
+    `secret`: those stand tiles are the secret elevator's floor (plane-0 code 107, area 0), so
+    throwing the switch from there leaves for the secret level (WL_AGENT.C Cmd_Use).
+    """
 
     switch: tuple[int, int]
     stands: tuple[tuple[tuple[int, int], float], ...]
+    secret: bool = False
 
 
 @dataclass(frozen=True)
 class MapKey:
+    """A key lying on the map: its colour, the static's id, its tile."""
+
     colour: str
     static_id: int
     tile: tuple[int, int]
 
 
+@dataclass(frozen=True)
+class ExitTile:
+    """A plane-1 exit tile: stepping on it ends the episode (the last floor of an episode)."""
+
+    tile: tuple[int, int]
+
+
 def exit_targets(wg: WolfGrid, tiles: TileGrid) -> list[Target]:
-    """One target per unthrown elevator switch with a free tile beside it to the west or east."""
-    targets = []
+    """The ways out, normal elevators first: one target per unthrown switch (and per kind of stand
+    beside it, normal or secret) with a free tile to its west or east, then the exit tiles."""
+    normal, secret = [], []
     for column, row in tiles.elevator_switches:
         if int(tiles.wall_code[row, column]) != ELEVATORTILE:
             continue  # thrown already
-        stands = tuple(((column + side, row), heading) for side, heading in ((-1, 0.0), (1, 180.0))
-                       if _standable(wg, column + side, row))
-        if not stands:
-            continue
-        cells = np.array([wg.flat_of_tile(*tile) for tile, _ in stands], dtype=np.int64)
-        point = tile_centre(column, row)
-        targets.append(Target("exit", ("exit", (column, row)), cells, "the elevator", point, aim=point,
-                              payload=ElevatorStand((column, row), stands)))
-    return targets
+        stands = [((column + side, row), heading) for side, heading in ((-1, 0.0), (1, 180.0))
+                  if _standable(wg, column + side, row)]
+        for is_secret, found in ((False, normal), (True, secret)):
+            mine = tuple(s for s in stands if (int(tiles.area[s[0][1], s[0][0]]) == SECRET_AREA) == is_secret)
+            if mine:
+                found.append(_elevator(wg, ElevatorStand((column, row), mine, is_secret)))
+    walk_over = [Target("exit", ("exit", tile), np.array([wg.flat_of_tile(*tile)], dtype=np.int64), "the exit",
+                        tile_centre(*tile), payload=ExitTile(tile))
+                 for tile in tiles.exit_tiles if _standable(wg, *tile)]
+    return normal + secret + walk_over
+
+
+def _elevator(wg: WolfGrid, stand: ElevatorStand) -> Target:
+    cells = np.array([wg.flat_of_tile(*tile) for tile, _ in stand.stands], dtype=np.int64)
+    point = tile_centre(*stand.switch)
+    label = "the secret elevator" if stand.secret else "the elevator"
+    return Target("exit", ("exit", stand.switch, stand.secret), cells, label, point, aim=point, payload=stand)
 
 
 def map_keys(statics: Sequence[StaticInfo]) -> list[MapKey]:
