@@ -119,7 +119,8 @@ class WolfRouter:
         if plan.target_kind == "door":
             self.ledger.at_doors += 1
         self.ledger.door_presses += self.nav.use.door_presses - presses
-        return Steer(plan.waypoint, plan.reason, plan.use_now, f"{plan.target_kind}:{plan.target_id}", plan.wait)
+        return Steer(plan.waypoint, plan.reason, plan.use_now, f"{plan.target_kind}:{plan.target_id}", plan.wait,
+                     pausing=plan.target_kind == "door")  # at a door progress stalls by design
 
 
 def door_tally_of_record(path: str | Path) -> DoorLedger:
