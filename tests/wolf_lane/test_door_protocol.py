@@ -147,9 +147,14 @@ CORRIDOR = ("##########", "#>..|...S#", "##########")
 def test_a_real_door_is_opened_with_one_press_and_the_elevator_reached(tmp_path):
     record = tmp_path / "door.jsonl"
     run = run_on(tmp_path / "data", CORRIDOR, record=record)
-    seen = []
+    seen, steers = [], []
     run.referee.hooks.on_decision.append(lambda obs, facts, line: seen.append((obs.detail, line)))
+    router = run.extras["router"]
+    plain_steer = router.steer
+    router.steer = lambda *args: steers.append(plain_steer(*args)) or steers[-1]
     summary = run.play()
+    assert steers and all(s.pausing == s.reason.startswith(("turning to the door", "opening the door",
+                                                             "waiting for the door")) for s in steers)
     assert summary["outcome"] == Outcome.EXIT_REACHED.value
     door_uses, following = [], []
     for i, (detail, line) in enumerate(seen):
