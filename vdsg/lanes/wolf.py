@@ -4,7 +4,7 @@
 situation report (vdsg/situation/wolf.py) and the navigator (vdsg/navigator/wolf_navigator.py)
 behind the same Situation and Router protocols the DOOM lane uses, so everything after the facts
 is the runtime both engines share. The lane also keeps the door ledger: how many decisions were
-spent at doors (see DoorLedger).
+spent at doors (see DoorLedger), counted from the record lines the referee writes.
 """
 
 from __future__ import annotations
@@ -13,6 +13,7 @@ import json
 import math
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Mapping
 
 from vdsg.actuator import Steer
 from vdsg.engines.base import Observation
@@ -24,12 +25,15 @@ from vdsg.lanes import Lane
 from vdsg.navigator import pickups as nav_pickups
 from vdsg.navigator.wolf_navigator import WolfNavigator
 from vdsg.navigator.wolf_sentences import DOOR_PHRASES, is_door_sentence
+from vdsg.referee import Hooks
 from vdsg.situation.wolf import WolfSituation
 from vdsg.spec import Goal
 
-DOOR_DEFINITION = ("a decision is spent at a door when the navigator's route for it had, as its next "
-                   "step, a door tile not yet fully open (the pilot turning to the door, pressing USE "
-                   "on it, or holding still while it opens); the share is those decisions over all")
+DOOR_DEFINITION = ("a decision is spent at a door when the route it executed had, as its next step, a "
+                   "door tile not yet fully open (or one opening that the pilot stands beside): the "
+                   "pilot turning to the door, pressing USE on it, or holding still while it opens; "
+                   "its route sentence then begins 'turning to the door', 'opening the door' or "
+                   "'waiting for the door'. The share is those decisions over all decisions")
 
 
 def build_wolf_engine(cfg) -> WolfEngine:
@@ -56,13 +60,18 @@ def wolf_lane(cfg, engine: WolfEngine) -> Lane:
         report.set_reachability(lambda pickup_id: pickup_id not in nav.memory.given_up)
     header = {"navigator": None if nav is None else navigator_header(nav), "doors": DOOR_DEFINITION}
     return Lane(situation=WolfLaneSituation(report, nav, ledger),
-                router=WolfRouter(nav, ledger) if nav is not None else None,
-                header=header, extras={"navigator": nav, "doors": ledger})
+                router=WolfRouter(nav) if nav is not None else None,
+                header=header, hooks=Hooks(on_decision=[ledger.on_decision]),
+                extras={"navigator": nav, "doors": ledger})
 
 
 @dataclass
 class DoorLedger:
-    """Decisions of the episode, and those spent at doors (DOOR_DEFINITION) and USE presses on doors."""
+    """Decisions of the episode, those spent at doors (DOOR_DEFINITION), and USE presses on doors.
+
+    Counted from each decision's record line (`count`), live through the referee's on_decision
+    hook or afterwards from a record (`door_tally_of_record`): the same lines give the same figures.
+    """
 
     decisions: int = 0
     at_doors: int = 0
@@ -70,6 +79,19 @@ class DoorLedger:
 
     def reset(self) -> None:
         self.decisions = self.at_doors = self.door_presses = 0
+
+    def count(self, line: Mapping) -> None:
+        """One decision line: at a door when its route sentence says so; a USE press on a door when
+        USE was pressed while "opening the door"."""
+        self.decisions += 1
+        sentence = line.get("route") or ""
+        if is_door_sentence(sentence):
+            self.at_doors += 1
+            if DOOR_PHRASES["door-open"] in sentence and "use" in line.get("buttons", {}).get("pressed", ()):
+                self.door_presses += 1
+
+    def on_decision(self, obs: Observation, facts: Facts, line: dict) -> None:
+        self.count(line)
 
     @property
     def share(self) -> float:
@@ -99,46 +121,32 @@ class WolfLaneSituation:
                 self.nav.reset(obs.detail)
             else:
                 self.nav.update(obs.detail)
-        self.ledger.decisions += 1
         return self.inner.report(obs)
 
 
 class WolfRouter:
-    """The Wolfenstein navigator as the actuator's Router: one plan per decision, for the goal in hand."""
+    """The Wolfenstein navigator as the actuator's Router: one plan per call, for the goal in hand."""
 
-    def __init__(self, nav: WolfNavigator, ledger: DoorLedger) -> None:
+    def __init__(self, nav: WolfNavigator) -> None:
         self.nav = nav
-        self.ledger = ledger
         self.last_plan = None
 
     def steer(self, facts: Facts, goal: Goal, pickup: Pickup | None) -> Steer:
         wanted = [] if pickup is None else [nav_pickups.Pickup(pickup.id, pickup.x, pickup.y, pickup.name)]
-        presses = self.nav.use.door_presses
         plan = self.nav.plan(facts.pose.x, facts.pose.y, facts.pose.angle_deg, wanted=wanted, now_tic=facts.tic)
         self.last_plan = plan
-        if plan.target_kind == "door":
-            self.ledger.at_doors += 1
-        self.ledger.door_presses += self.nav.use.door_presses - presses
         return Steer(plan.waypoint, plan.reason, plan.use_now, f"{plan.target_kind}:{plan.target_id}", plan.wait,
                      pausing=plan.target_kind == "door")  # at a door progress stalls by design
 
 
 def door_tally_of_record(path: str | Path) -> DoorLedger:
-    """The door ledger of a recorded run, from its decision lines alone: a decision is at a door when
-    its route sentence says so, and a USE press on a door is USE pressed while "opening the door"."""
+    """The door ledger of a recorded run, from its decision lines alone."""
     ledger = DoorLedger()
-    opening = DOOR_PHRASES["door-open"]
     with open(path, encoding="utf-8") as lines:
         for text in lines:
             line = json.loads(text)
-            if line.get("type") != "decision":
-                continue
-            ledger.decisions += 1
-            sentence = line.get("route") or ""
-            if is_door_sentence(sentence):
-                ledger.at_doors += 1
-                if opening in sentence and "use" in line.get("buttons", {}).get("pressed", ()):
-                    ledger.door_presses += 1
+            if line.get("type") == "decision":
+                ledger.count(line)
     return ledger
 
 
