@@ -65,16 +65,48 @@ def value_classes(labels: Iterable[Any]) -> np.ndarray:
     return table
 
 
-def _nearest_run(rows: np.ndarray, horizon: int) -> tuple[int, int] | None:
-    """[start, end) of the run of consecutive rows (sorted indices) nearest the horizon row."""
-    if rows.size == 0:
-        return None
-    breaks = np.flatnonzero(np.diff(rows) > 1)
-    starts = np.concatenate(([rows[0]], rows[breaks + 1]))
-    ends = np.concatenate((rows[breaks], [rows[-1]])) + 1
-    gap = np.maximum(starts - horizon, 0) + np.maximum(horizon - (ends - 1), 0)
-    i = int(np.argmin(gap))
-    return int(starts[i]), int(ends[i])
+def doors_along(door_along: DoorAlong, bearings_deg: np.ndarray, distances: np.ndarray) -> np.ndarray:
+    """`door_along` for several rays at once: its `many(bearings_deg, distances)` when it has one
+    (a vectorised query, one call a frame), else one call per ray."""
+    many = getattr(door_along, "many", None)
+    if many is not None:
+        return np.asarray(many(bearings_deg, distances), dtype=bool).reshape(bearings_deg.shape)
+    return np.array([bool(door_along(b, d)) for b, d in zip(bearings_deg.tolist(), distances.tolist())], dtype=bool)
+
+
+def nearest_runs(mask: np.ndarray, horizon: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Per column of a (R, C) mask: whether it has a run of set rows, and [start, end) of the run
+    nearest the horizon row (the upper one of two equally near).
+
+    The nearest run is the one holding the set row nearest the horizon, so that row is found first
+    (argmin takes the upper one on a tie) and its run is grown from it.
+    """
+    rows = mask.shape[0]
+    r = np.arange(rows)[:, None]
+    has = mask.any(axis=0)
+    nearest = np.argmin(np.where(mask, np.abs(r - horizon), 2 * rows), axis=0)
+    above = np.vstack((np.zeros((1, mask.shape[1]), bool), mask[:-1]))
+    below = np.vstack((mask[1:], np.zeros((1, mask.shape[1]), bool)))
+    run_start = np.maximum.accumulate(np.where(mask & ~above, r, -1), axis=0)  # valid on set rows
+    run_last = np.minimum.accumulate(np.where(mask & ~below, r, rows)[::-1], axis=0)[::-1]
+    cols = np.arange(mask.shape[1])
+    start = np.where(has, run_start[nearest, cols], 0)
+    end = np.where(has, run_last[nearest, cols] + 1, 0)
+    return has, start, end
+
+
+def median_of_finite(values: np.ndarray, axis: int = 0) -> np.ndarray:
+    """Median of the finite values along `axis`, NaN where there are none.
+
+    The two middle values of the sorted finite ones, halved after summing — what np.median and
+    np.nanmedian compute, so the results are the same to the bit.
+    """
+    finite = np.isfinite(values)
+    ordered = np.sort(np.where(finite, values, np.inf), axis=axis)
+    n = finite.sum(axis=axis, keepdims=True)
+    low = np.take_along_axis(ordered, np.maximum(n - 1, 0) // 2, axis=axis)
+    high = np.take_along_axis(ordered, n // 2, axis=axis)
+    return np.squeeze(np.where(n > 0, (low + high) / 2.0, np.nan), axis=axis)
 
 
 class DoomTeacher:
@@ -98,10 +130,9 @@ class DoomTeacher:
         scales = self.scales or scales_for(depth.shape[0])
         lw = shrink(labels_buffer, self.status_bar_rows)
         dw = shrink(depth, self.status_bar_rows)
-        lesson = _Builder(lw, scales.walls.perpendicular(dw), scales.sprites.perpendicular(dw), value_classes(labels))
-        for c in range(WORKING_COLUMNS):
-            lesson.column(c, self.bearings_deg[c], self._cos[c], door_along)
-        return lesson.finish(self.bearings_deg, self._cos, scales.walls.max_distance)
+        build = _Builder(lw, scales.walls.perpendicular(dw), scales.sprites.perpendicular(dw), value_classes(labels))
+        door = build.doors(self.bearings_deg, self._cos, door_along)
+        return build.finish(door, self.bearings_deg, self._cos, scales.walls.max_distance)
 
     def teach_state(self, state: Any, door_along: DoorAlong | None = None) -> Lesson:
         """The lesson of a vizdoom.GameState (depth and labels buffers enabled)."""
@@ -109,80 +140,89 @@ class DoomTeacher:
 
 
 class _Builder:
-    """Fills a Lesson column by column."""
+    """Fills a Lesson for all columns at once (numpy over the (R, C) working image)."""
 
     def __init__(self, lw: np.ndarray, perp: np.ndarray, sprite_perp: np.ndarray, classes: np.ndarray) -> None:
         self.lw, self.perp, self.sprite_perp, self.classes = lw, perp, sprite_perp, classes
         rows, columns = lw.shape
         self.horizon = rows // 2
-        self.pixel = np.full((rows, columns), NOT_TAUGHT, dtype=np.int8)
-        self.label = np.full(columns, NONE, dtype=np.int64)
-        self.top = np.zeros(columns, dtype=np.int64)
-        self.bottom = np.zeros(columns, dtype=np.int64)
-        self.dist = np.full(columns, np.nan)
-        self.sprite_value = np.full(columns, -1, dtype=np.int64)  # the sprite naming each column
+        self.cols = np.arange(columns)
+        self.walls = lw == WALL_VALUE
+        self.has_run, self.run_start, self.run_end = nearest_runs(self.walls, self.horizon)
+        # The depth at the run's row nearest the horizon: the distance the ray stopped at.
+        at = np.clip(self.horizon, self.run_start, np.maximum(self.run_end - 1, self.run_start))
+        self.run_distance = np.where(self.has_run, perp[at, self.cols], np.nan)
+        self.pixel_sprite = classes[lw]  # class per pixel; OTHER_SPRITE, or NONE for walls/flats/self
+        self.has_sprite = (self.pixel_sprite != NONE).any(axis=0)
+        self.sprite_value = self._sprites()
+        # A wall reaching the top and bottom rows: the column is kept out of the teaching.
+        self.skipped = self.walls[0] & self.walls[-1]
 
-    def column(self, c: int, bearing: float, cos: float, door_along: DoorAlong | None) -> None:
-        col, perp = self.lw[:, c], self.perp[:, c]
-        walls = np.flatnonzero(col == WALL_VALUE)
-        run = _nearest_run(walls, self.horizon)
-        structure, run_distance = Seen.WALL, np.nan
-        if run is not None:
-            run_distance = perp[min(max(self.horizon, run[0]), run[1] - 1)]
-            if door_along is not None and np.isfinite(run_distance) and door_along(float(bearing), float(run_distance / cos)):
-                structure = Seen.DOOR
-        sprite = self._sprite(col)
-        if sprite is not None:
-            where = np.flatnonzero(col == sprite)
-            if self.classes[sprite] >= 0:
-                self.sprite_value[c] = sprite
-                seen = self.sprite_perp[where, c]
-                known = seen[np.isfinite(seen)]
-                self._name(c, Seen(int(self.classes[sprite])), where[0], where[-1] + 1,
-                           float(np.median(known)) if known.size else np.nan)
-        elif run is not None:
-            self._name(c, structure, run[0], run[1], run_distance)
-        if walls.size and walls[0] == 0 and walls[-1] == col.size - 1:
-            return  # a wall reaching the top and bottom rows: kept out of the teaching
-        self._teach_pixels(c, col, run, structure)
+    def _sprites(self) -> np.ndarray:
+        """The sprite value naming each column: of the eye's classes, the one with most rows
+        (the lowest value of a tie); -1 where no sprite of the eye's classes shows."""
+        rows, columns = self.lw.shape
+        named = self.pixel_sprite >= 0
+        if not named.any():
+            return np.full(columns, -1, dtype=np.int64)
+        keys = (self.cols[None, :] * 256 + self.lw)[named]
+        counts = np.bincount(keys, minlength=columns * 256).reshape(columns, 256)
+        return np.where(counts.any(axis=1), counts.argmax(axis=1), -1).astype(np.int64)
 
-    def _sprite(self, col: np.ndarray) -> int | None:
-        """The sprite value naming this column: of the eye's classes, the one with most rows."""
-        values = col[self.classes[col] != NONE]
-        if values.size == 0:
-            return None
-        counts = np.bincount(values, minlength=256)
-        named = counts * (self.classes >= 0)
-        return int(np.argmax(named)) if named.any() else int(np.argmax(counts))
+    def doors(self, bearings: np.ndarray, cos: np.ndarray, door_along: DoorAlong | None) -> np.ndarray:
+        """Whether each column's structure is a door. Asked only where the answer is used: to name
+        a column no sprite covers, or to teach the pixels of a column that is taught."""
+        door = np.zeros(self.cols.size, dtype=bool)
+        ask = self.has_run & np.isfinite(self.run_distance) & (~self.has_sprite | ~self.skipped)
+        if door_along is not None and ask.any():
+            which = np.flatnonzero(ask)
+            door[which] = doors_along(door_along, bearings[which], self.run_distance[which] / cos[which])
+        return door
 
-    def _name(self, c: int, cls: Seen, top: int, bottom: int, distance: float) -> None:
-        self.label[c], self.top[c], self.bottom[c], self.dist[c] = int(cls), top, bottom, distance
-
-    def _teach_pixels(self, c: int, col: np.ndarray, run: tuple[int, int] | None, structure: Seen) -> None:
-        rows = np.arange(col.size)
-        taught = self.pixel[:, c]  # a view: writing it writes the lesson
-        taught[col == WALL_VALUE] = Seen.WALL
-        if run is not None:
-            taught[run[0]:run[1]] = structure
-        flats = col == FLAT_VALUE
-        taught[flats & (rows < self.horizon)] = Seen.CEILING
-        taught[flats & (rows >= self.horizon)] = Seen.FLOOR
-        sprite = self.classes[col]
-        taught[sprite >= 0] = sprite[sprite >= 0]
-
-    def finish(self, bearings: np.ndarray, cos: np.ndarray, max_distance: float) -> Lesson:
-        rows = self.lw.shape[0]
-        whole = (self.top > 0) & (self.bottom < rows)
-        extent = self.bottom - self.top
-        for value in np.unique(self.sprite_value[self.sprite_value >= 0]):
+    def finish(self, door: np.ndarray, bearings: np.ndarray, cos: np.ndarray, max_distance: float) -> Lesson:
+        rows, columns = self.lw.shape
+        label = np.full(columns, NONE, dtype=np.int64)
+        top = np.zeros(columns, dtype=np.int64)
+        bottom = np.zeros(columns, dtype=np.int64)
+        dist = np.full(columns, np.nan)
+        by_structure = self.has_run & ~self.has_sprite  # any sprite pixel leaves structure unnamed
+        label[by_structure] = np.where(door, int(Seen.DOOR), int(Seen.WALL))[by_structure]
+        top[by_structure] = self.run_start[by_structure]
+        bottom[by_structure] = self.run_end[by_structure]
+        dist[by_structure] = self.run_distance[by_structure]
+        by_sprite = self.sprite_value >= 0
+        if by_sprite.any():
+            mine = (self.lw == self.sprite_value[None, :]) & by_sprite[None, :]
+            label[by_sprite] = self.classes[self.sprite_value[by_sprite]]
+            top[by_sprite] = np.argmax(mine, axis=0)[by_sprite]
+            bottom[by_sprite] = rows - np.argmax(mine[::-1], axis=0)[by_sprite]
+            dist[by_sprite] = median_of_finite(np.where(mine, self.sprite_perp, np.nan)[:, by_sprite])
+        whole = (top > 0) & (bottom < rows)
+        extent = bottom - top
+        for value in np.unique(self.sprite_value[by_sprite]):
             cols = self.sprite_value == value  # one sprite: one height, one distance, seen whole or not
             extent[cols] = extent[cols].max()
             whole[cols] = whole[cols].all()
-            self.dist[cols] = np.nanmedian(self.dist[cols]) if np.isfinite(self.dist[cols]).any() else np.nan
-        rangeable = (self.label != NONE) & whole & np.isfinite(self.dist)
+            dist[cols] = median_of_finite(dist[cols])
+        rangeable = (label != NONE) & whole & np.isfinite(dist)
         # The profile reads the two rows around the horizon; saturated depth is "at least this far".
         horizon = self.perp[self.horizon - 1:self.horizon + 1]
         ahead = np.where(np.isnan(horizon), max_distance, horizon).min(axis=0)
         profile = RangeProfile(bearings, ahead / cos)
-        return Lesson(self.label, self.pixel, self.top, self.bottom, extent, self.dist, rangeable,
-                      self.lw == SELF_VALUE, profile)
+        return Lesson(label, self._pixels(door), top, bottom, extent, dist, rangeable, self.lw == SELF_VALUE, profile)
+
+    def _pixels(self, door: np.ndarray) -> np.ndarray:
+        """What each pixel teaches: walls (the nearest run as its structure), ceiling above the
+        horizon and floor below it on flats, and the eye's sprites; NOT_TAUGHT elsewhere."""
+        rows = np.arange(self.lw.shape[0])[:, None]
+        taught = np.full(self.lw.shape, NOT_TAUGHT, dtype=np.int8)
+        taught[self.walls] = Seen.WALL
+        in_run = (rows >= self.run_start[None, :]) & (rows < self.run_end[None, :])
+        taught[in_run & door[None, :]] = Seen.DOOR
+        flats = self.lw == FLAT_VALUE
+        taught[flats & (rows < self.horizon)] = Seen.CEILING
+        taught[flats & (rows >= self.horizon)] = Seen.FLOOR
+        sprite = self.pixel_sprite >= 0
+        taught[sprite] = self.pixel_sprite[sprite]
+        taught[:, self.skipped] = NOT_TAUGHT
+        return taught
