@@ -28,7 +28,7 @@ from vdsg.engines.wolf.detail import WolfDetail
 from vdsg.senses.classes import Seen
 from vdsg.senses.eye import Eye
 from vdsg.senses.quantiser import WORKING_ROWS, sample_indices
-from vdsg.senses.teacher_wolf import WolfTeacher, pack, predicted_k_rows
+from vdsg.senses.teacher_wolf import WolfTeacher, pack, predicted_k_rows, sprite_class
 
 AGREEMENT_FLOOR = 0.95
 K_TOLERANCE = 0.05
@@ -80,6 +80,9 @@ class WalkResult:
     teach_ms: list[float] = field(default_factory=list)
     wall_px_tiles: list[float] = field(default_factory=list)  # frame-measured wall height × d⊥ (px·tiles)
     frames: list[np.ndarray] = field(default_factory=list)  # every `keep_every`-th frame, if asked
+    sprite_columns: int = 0  # sample columns showing an enemy or a pickup, by the engine's teacher
+    sprite_placed: int = 0  # of those, the columns the lesson names (the teacher placed the sprite)
+    sprite_rangeable: int = 0  # of those, the columns whose sprite's whole height the teacher knows
 
     def agreement(self) -> float:
         return sum(self.agreed) / sum(self.named) if sum(self.named) else float("nan")
@@ -98,6 +101,16 @@ def frame_wall_heights(frame: np.ndarray, detail: WolfDetail, teacher: WolfTeach
     height = ((packed != teacher.ceiling_colour) & (packed != teacher.floor_colour)).sum(axis=0)
     whole = (height > 0) & (height < frame.shape[0] - 2)
     return (height[whole] * np.asarray(t.hit_distance, float)[clear][whole]).tolist()
+
+
+def count_sprites(result: WalkResult, detail: WolfDetail, lesson, frame_shape: tuple[int, ...]) -> None:
+    """How many of the engine's sprite columns the teacher could place in the working image."""
+    _, cols = sample_indices(*frame_shape[:2])
+    shown = np.array([sprite_class(detail.teacher.sprite_kind[c]) is not None for c in cols.tolist()])
+    placed = shown & np.isin(lesson.column_label, (int(Seen.ENEMY), int(Seen.PICKUP)))
+    result.sprite_columns += int(shown.sum())
+    result.sprite_placed += int(placed.sum())
+    result.sprite_rangeable += int((placed & lesson.rangeable).sum())
 
 
 def walk(map_number: int, seed: int, decisions: int, *, keep_every: int = 0,
@@ -125,6 +138,7 @@ def walk(map_number: int, seed: int, decisions: int, *, keep_every: int = 0,
                 result.frames.append(obs.frame.copy())
             if measure_law:
                 result.wall_px_tiles += frame_wall_heights(obs.frame, obs.detail, teacher)
+            count_sprites(result, obs.detail, lesson, obs.frame.shape)
             obs = engine.step(pilot.decide(obs), engine.units.tics_per_decision)
             result.decisions += 1
             if obs.terminal:

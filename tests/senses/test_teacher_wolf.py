@@ -129,6 +129,14 @@ def test_an_enemy_nearer_than_the_wall_overwrites_its_columns() -> None:
     assert body.any() and np.all(lesson.pixel_class[body & ~band] == Seen.ENEMY)
     assert np.all(np.isin(lesson.pixel_class[body & band], (Seen.ENEMY, NOT_TAUGHT))), "never taught as wall"
     assert len(set(lesson.extent[enemy])) == 1, "one sprite, one height"
+    assert lesson.rangeable[enemy].all(), "its tallest column is taller than any it is unsure of could be"
+
+
+def test_an_enemy_hidden_in_the_walls_rows_is_named_but_not_ranged() -> None:
+    detail, frame = view(wall_at(20) | {(16, ROW): "3"}, 10.0)  # six tiles ahead: head and feet only clear
+    lesson = WolfTeacher(UNITS).teach(detail, frame)
+    enemy = lesson.column_label == Seen.ENEMY
+    assert enemy.any() and not lesson.rangeable[enemy].any()
 
 
 def test_a_pickup_on_the_floor_shows_floor_above_it() -> None:

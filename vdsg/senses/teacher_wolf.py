@@ -22,8 +22,8 @@ pixel of another colour inside the sprite's drawn box is the sprite's. The flat 
 from the same frame where geometry alone says a pixel is ceiling or floor (a column no sprite
 covers), and remembered for frames that show none. Inside the structure's rows the sprite fills
 the rows between its pixels above and below; when it shows only below them, the rows are the
-structure's if a floor pixel separates the two, else unknown (not taught, and the sprite's height
-is not known, so it does not range). A sprite with no pixel the teacher can place in the working
+structure's if a floor pixel separates the two, else unknown (not taught; the sprite's height is
+then known only if its tallest column is still the tallest were it to span those rows too). A sprite with no pixel the teacher can place in the working
 image leaves the column unnamed: the eye is never asked to see what the teacher cannot place.
 The pairs for k̂: a structure's extent is its true apparent height by that law, 2·half · R / H in
 working rows (fractions of a row kept: the true extent, not a count of sample rows, which would
@@ -105,7 +105,7 @@ class SpriteRows:
 
     rows: np.ndarray  # (R,) bool: working pixels that are the sprite's
     band: str  # the structure's rows: "sprite" (filled), "structure" (certainly behind), "unknown"
-    certain: bool  # the sprite's top and bottom rows are known
+    certain: bool  # the sprite's top and bottom rows in this column are known
 
 
 def sprite_rows(colours: np.ndarray, above_horizon: np.ndarray, band: tuple[int, int], box: tuple[int, int],
@@ -225,7 +225,7 @@ class _Builder:
         self.top = np.zeros(columns, dtype=np.int64)
         self.bottom = np.zeros(columns, dtype=np.int64)
         self.dist = np.full(columns, np.nan)
-        self.certain = np.ones(columns, dtype=bool)  # the thing's whole extent is known
+        self.bound = np.zeros(columns)  # the most rows the column's thing could span (its extent, when known)
         self.sprite_id = np.full(columns, -1, dtype=np.int64)  # the sprite naming each column
         self.extent = np.zeros(columns)
 
@@ -237,6 +237,7 @@ class _Builder:
         self.label[:] = cls
         self.top[:], self.bottom[:] = np.where(hit, top, 0), np.where(hit, bottom, 0)
         self.dist[:], self.extent[:] = np.where(hit, distance, np.nan), np.where(hit, extent, 0)
+        self.bound[:] = self.extent
         r = np.arange(rows)[:, None]
         full = (top == 0) & (bottom == rows)  # kept out of the teaching, as on DOOM
         taught = teach & ~full
@@ -247,6 +248,7 @@ class _Builder:
                distance: float, structure: int, ceiling: int | None, floor: int | None) -> None:
         """Overwrite column c with the sprite drawn in it (or leave it unnamed: no word, or not placed)."""
         self.label[c], self.top[c], self.bottom[c], self.dist[c], self.extent[c] = NONE, 0, 0, np.nan, 0
+        self.bound[c] = 0
         if ceiling is None or floor is None:
             return  # no flat colour known yet: nothing in a sprite column can be placed
         found = sprite_rows(self.colours[:, c], self.above_horizon, band, box, ceiling, floor)
@@ -263,17 +265,20 @@ class _Builder:
         where = np.flatnonzero(found.rows)
         self.label[c], self.top[c], self.bottom[c], self.dist[c] = int(cls), where[0], where[-1] + 1, distance
         self.extent[c] = where[-1] + 1 - where[0]
-        self.certain[c] = found.certain
+        # unsure where it ends inside the structure's rows: it may span them all, no more
+        self.bound[c] = self.extent[c] if found.certain else max(where[-1] + 1, band[1]) - min(where[0], band[0])
         self.sprite_id[c] = uid
 
     def finish(self, profile: RangeProfile) -> Lesson:
         rows = self.pixel.shape[0]
-        whole = self.certain & (self.top > 0) & (self.bottom < rows)
+        whole = (self.bound <= self.extent) & (self.top > 0) & (self.bottom < rows)
         extent = self.extent
         for uid in np.unique(self.sprite_id[self.sprite_id >= 0]):
             cols = self.sprite_id == uid  # one sprite: one height, one distance, seen whole or not
             extent[cols] = extent[cols].max()
-            whole[cols] = whole[cols].all()
+            # its height is known when no column it is unsure of could be taller than its tallest
+            whole[cols] = (self.bound[cols] <= extent[cols]).all() and (self.top[cols] > 0).all() \
+                and (self.bottom[cols] < rows).all()
         rangeable = (self.label != NONE) & whole & np.isfinite(self.dist)
         return Lesson(self.label, self.pixel, self.top, self.bottom, extent, self.dist, rangeable,
                       np.zeros(self.pixel.shape, dtype=bool), profile)
