@@ -5,11 +5,10 @@ so doors open, fires at an enemy in the middle of the view, and hands the wheel 
 escape whenever the stuck rule fires. Each decision the DOOM teacher makes a lesson from the
 state; the eye looks *first* and is scored against that lesson, then learns from it.
 
-Doors for the teacher come from the map's own linedefs (vdsg.navigator.wad): a door face is a
-line bounding a sector that a door special opens. `DoorRays.along(pose)` answers the teacher's
-`door_along(bearing, distance)`: does a door face lie where the column's ray stopped (within a
-player radius plus the depth buffer's resolution)? The navigator's own door query should replace it
-once the navigator offers one.
+Doors for the teacher come from the map's own linedefs, as the runtime finds them: the navigator's
+door sectors (vdsg.navigator.doors.analyse) and its ray query (vdsg.navigator.door_rays.DoorRays),
+which answers the teacher's `door_along(bearing, distance)`: does a door face lie where the column's
+ray stopped (within a player radius plus the depth buffer's resolution)?
 """
 
 from __future__ import annotations
@@ -23,7 +22,9 @@ from typing import Callable
 import numpy as np
 
 from vdsg.engines.base import Pose, Units
-from vdsg.navigator.wad import DoomMap, load_map
+from vdsg.navigator.door_rays import DoorRays
+from vdsg.navigator.doors import analyse
+from vdsg.navigator.wad import load_map
 from vdsg.senses.classes import Seen
 from vdsg.senses.eye import Eye
 from vdsg.senses.odometer import Odometer
@@ -32,8 +33,6 @@ from vdsg.stuck import StuckGuard
 
 # DOOM through ViZDoom, as the adapter declares it (doom-facts §2.1: 32 units ≈ 1 m, radius 16).
 DOOM_UNITS = Units("map unit", 32.0, 35.0, 4, 16.0, 90.0)
-# Manual door specials (doom-facts §3.1): the door is the sector behind the line.
-DOOR_SPECIALS = frozenset({1, 26, 27, 28, 31, 32, 33, 34, 117, 118})
 RUN_COMMAND = 50.0  # ViZDoom's forward delta for running (doom-facts §1.6)
 
 
@@ -75,37 +74,6 @@ def make_game(seed: int, resolution: str = "320X240", map_name: str = "E1M1", sk
 def pose_of(state) -> Pose:
     x, y, angle = state.game_variables[:3]
     return Pose(float(x), float(y), float(angle) % 360.0)
-
-
-class DoorRays:
-    """Door faces of a map and a ray query against them."""
-
-    def __init__(self, doom_map: DoomMap, tolerance: float) -> None:
-        doors = {ln.back for ln in doom_map.linedefs if ln.special in DOOR_SPECIALS and ln.back is not None}
-        faces = [(*ln.v1, *ln.v2) for ln in doom_map.linedefs
-                 if ln.two_sided and (ln.front in doors or ln.back in doors)]
-        self.faces = np.array(faces, dtype=float).reshape(-1, 4)
-        self.tolerance = tolerance
-
-    def crossings(self, x: float, y: float, heading_deg: float) -> np.ndarray:
-        """Distances along the ray at which it crosses a door face (inf where it does not)."""
-        a = math.radians(heading_deg)
-        dx, dy = math.cos(a), math.sin(a)
-        x1, y1, x2, y2 = self.faces.T
-        ex, ey = x2 - x1, y2 - y1
-        denom = dx * ey - dy * ex
-        with np.errstate(divide="ignore", invalid="ignore"):
-            t = ((x1 - x) * ey - (y1 - y) * ex) / denom
-            u = ((x1 - x) * dy - (y1 - y) * dx) / denom
-        hit = (np.abs(denom) > 1e-9) & (t > 0) & (u >= 0) & (u <= 1)
-        return np.where(hit, t, np.inf)
-
-    def along(self, pose: Pose) -> Callable[[float, float], bool]:
-        def door_along(bearing_deg: float, distance: float) -> bool:
-            t = self.crossings(pose.x, pose.y, pose.angle_deg + bearing_deg)
-            return bool(np.any(np.abs(t - distance) <= self.tolerance))
-
-        return door_along
 
 
 @dataclass
@@ -179,7 +147,8 @@ def walk(
     eye = eye or Eye(units, odometer=odometer)
     eye.odometer = odometer
     teacher = DoomTeacher(units)
-    doors = DoorRays(load_map(iwad_path(), map_name), units.player_radius + 8.0)
+    doom_map = load_map(iwad_path(), map_name)
+    doors = DoorRays(doom_map, list(analyse(doom_map, skill=3).doors), units.player_radius + 8.0)
     guard = StuckGuard(units, odometer)
     walker = Walker(units, np.random.default_rng(seed))
     result = WalkResult()
