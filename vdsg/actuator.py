@@ -15,12 +15,13 @@ from typing import Protocol
 
 from vdsg.decision import Admission
 from vdsg.engines.base import Units
-from vdsg.facts import Arm, Enemy, Facts, Pickup, best_health, relative_bearing
+from vdsg.facts import CLEARANCE_BEARINGS, Arm, Enemy, Facts, Pickup, best_health, relative_bearing
 from vdsg.spec import BUTTONS, Button, Goal, SLOT_OF, select_button
 from vdsg.spec.mask import ButtonVector
 
 ROUTED_GOALS = (Goal.EXPLORE, Goal.HEAL, Goal.RESUPPLY)  # the goals whose movement the route decides
 MAX_TURN_DEG = 120.0  # per decision; a person's flick, and enough to face any waypoint in two
+BACKPEDAL_WITHIN_M = 2.5  # an enemy this close is backed away from while firing
 
 
 @dataclass(frozen=True)
@@ -170,17 +171,39 @@ class Actuator:
         aimed = abs(e.bearing_deg) <= aim_tolerance
         in_hand = next((a for a in f.arms if a.weapon == f.in_hand), None)
         melee = in_hand is not None and in_hand.melee_range is not None
-        forward = 0.0
-        if melee and e.distance > (in_hand.melee_range or 0) + e.radius:
-            forward = 1.0  # close in with a fist, a chainsaw or a knife
         fire = aimed and f.weapon_ready and select is None and in_hand is not None and in_hand.usable
-        # No strafing while aiming: a side-step moves the bearing by more than the aim tolerance at
-        # every range worth shooting at. Projectiles are DODGE's business.
-        strafe = 0.0
+        motion, how = self._footwork(f, e, melee, in_hand)
+        # Aim where the enemy will be seen from where this decision's movement takes the pilot.
+        turn = self._lead(f, e)
         target = f"{e.kind} #{e.id} {self.units.metres(e.distance):.1f} m {_side(e.bearing_deg)}"
         weapon = arm.weapon.name.lower() if arm else "no usable weapon"
-        motion = Motion(forward, strafe, e.bearing_deg, trigger=fire, select_slot=select)
-        return motion, target, f"with the {weapon}", f"enemy {e.id}|{weapon}"
+        motion = replace(motion, turn_deg=turn, trigger=fire, select_slot=select)
+        return motion, target, f"with the {weapon}{how}", f"enemy {e.id}|{weapon}"
+
+    def _footwork(self, f: Facts, e: Enemy, melee: bool, in_hand: Arm | None) -> tuple[Motion, str]:
+        """Close in with a melee weapon; back-pedal from an enemy at arm's length; else stand and aim.
+
+        Standing is measured: fighting while moving along the route (beyond 4 m) cleared E1M1 in
+        fewer seeds (43/80) and Wolf map 1 in 2/10, so the pilot stands to shoot.
+        """
+        m = self.units.units_per_metre
+        if melee:
+            if e.distance > (in_hand.melee_range or 0) + e.radius:
+                return Motion(1.0), ""
+            return Motion(), ""
+        behind = f.clearance[CLEARANCE_BEARINGS.index(180.0)] if f.clearance else 0.0
+        if e.distance < BACKPEDAL_WITHIN_M * m and behind >= 2 * self.units.player_radius:
+            return Motion(-1.0), ", backing off"
+        return Motion(), ""
+
+    def _lead(self, f: Facts, e: Enemy) -> float:
+        """The enemy's bearing after the pilot drifts as far as it did over the last decision."""
+        last = self._last_pose
+        if last is None:
+            return e.bearing_deg
+        px, py = f.pose.x + (f.pose.x - last.x), f.pose.y + (f.pose.y - last.y)
+        ahead = replace(f.pose, x=px, y=py)
+        return relative_bearing(ahead, e.x, e.y)
 
     def _best_arm(self, f: Facts, e: Enemy, adm: Admission) -> Arm | None:
         """The best usable weapon whose select no order removes (the mask still decides)."""
@@ -195,15 +218,32 @@ class Actuator:
     def _dodge(self, f: Facts) -> tuple[Motion, str, str, str]:
         if f.threats:
             t = min(f.threats, key=lambda t: t.eta_tics)
-            away = math.radians(t.away_bearing_deg)
+            heading = self._dodge_heading(f, t.away_bearing_deg)
+            away = math.radians(heading)
             seen = f.visible_enemies()
             aim = seen[0].bearing_deg if seen else 0.0  # keep facing the fight while stepping aside
             target = f"{t.kind} {self.units.metres(t.distance):.1f} m {_side(t.bearing_deg)}"
             motion = Motion(_full(math.cos(away)), _full(math.sin(away)), aim)
-            return motion, target, f"stepping {_side(t.away_bearing_deg)} off its line", f"threat {t.id}"
+            return motion, target, f"stepping {_side(heading)} off its line", f"threat {t.id}"
         side = self._dodge_side
         self._dodge_side = -side
         return Motion(0.0, side, 0.0), "no projectile seen", "side-stepping", "none"
+
+    def _dodge_heading(self, f: Facts, away_deg: float) -> float:
+        """The bearing to step along: off the projectile's line, where the ground is open.
+
+        Each of the eight bearings scores how much of a step it takes away from the line
+        (cos of its angle to `away`) times how much of the step the open ground allows.
+        """
+        if not f.clearance:
+            return away_deg
+        need = 2.0 * self.units.player_radius
+        best, score = away_deg, -math.inf
+        for bearing, room in zip(CLEARANCE_BEARINGS, f.clearance):
+            s = math.cos(math.radians(bearing - away_deg)) * min(room / need, 1.0)
+            if s > score:
+                best, score = bearing, s
+        return best
 
     def _retreat(self, f: Facts) -> tuple[Motion, str, str, str]:
         seen = f.visible_enemies()
@@ -251,9 +291,10 @@ class Actuator:
         return replace(self._head_for(f, steer.waypoint), use=steer.use_now), steer.reason, key
 
     def _brake(self, f: Facts) -> Motion:
-        """Hold still: push against the drift of the last decision (a run coasts a long way)."""
+        """Hold still: in an engine that coasts, push against the drift of the last decision (a run
+        coasts a long way); in one that does not, releasing the keys is already standing still."""
         last = self._last_pose
-        if last is None:
+        if last is None or not self.units.coasts:
             return Motion()
         dx, dy = f.pose.x - last.x, f.pose.y - last.y
         if math.hypot(dx, dy) < 0.25 * self.units.player_radius:

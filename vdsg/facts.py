@@ -66,6 +66,7 @@ class Threat:
     bearing_deg: float
     eta_tics: float
     miss_distance: float
+    away_bearing_deg: float = 90.0  # the direction, relative to the heading, that leaves its line fastest
 
 
 @dataclass(frozen=True)
@@ -105,6 +106,7 @@ class Facts:
     counters: dict[str, float] = field(default_factory=dict)
     wanted_weapons: tuple[int, ...] = ()  # pickup ids of guns worth fetching, nearest first
     resupply_ids: tuple[int, ...] = ()  # pickup ids that RESUPPLY may route to, nearest first
+    clearance: tuple[float, ...] | None = None  # open ground along CLEARANCE_BEARINGS, up to a horizon
 
     @property
     def carried(self) -> frozenset[Weapon]:
@@ -135,6 +137,9 @@ class Facts:
             "damage_taken": self.damage_taken,
             "keys": sorted(self.keys_held),
         }
+
+
+CLEARANCE_BEARINGS: tuple[float, ...] = (0.0, 45.0, 90.0, 135.0, 180.0, -135.0, -90.0, -45.0)
 
 
 def best_health(f: Facts, units_per_metre: float) -> Pickup | None:

@@ -6,7 +6,9 @@ import math
 
 from vdsg.actuator import Steer
 from vdsg.engines.base import Observation, Pose
-from vdsg.facts import Facts, Pickup
+from dataclasses import replace
+
+from vdsg.facts import CLEARANCE_BEARINGS, Facts, Pickup
 from vdsg.lanes import Lane
 from vdsg.lanes.senses import DoomTeacherAdapter, EyeSense, MotionSense
 from vdsg.navigator.door_rays import DoorRays
@@ -38,9 +40,11 @@ class NavRouter:
 class DoomLaneSituation:
     """The DOOM situation report, after telling the navigator what changed (heights, keys)."""
 
-    def __init__(self, report: DoomSituation, nav: Navigator | None) -> None:
+    def __init__(self, report: DoomSituation, nav: Navigator | None, horizon: float = 0.0) -> None:
         self.inner = report
         self.nav = nav
+        self.ground = GridGround(nav) if nav is not None else None
+        self.horizon = horizon  # how far to look for open ground around the pilot
         self._keys: frozenset[str] = frozenset()
 
     def report(self, obs: Observation) -> Facts:
@@ -51,26 +55,34 @@ class DoomLaneSituation:
             for colour in facts.keys_held - self._keys:
                 self.nav.key_taken(colour)
             self._keys = facts.keys_held
+        if self.ground is not None:
+            room = tuple(self.ground.room(facts.pose, b, self.horizon) for b in CLEARANCE_BEARINGS)
+            facts = replace(facts, clearance=room)
         return facts
 
 
 class GridGround:
-    """`ground_behind` from the navigator's grid: open cells all the way straight behind the pilot."""
+    """Open ground around the pilot, from the navigator's grid: behind it, and along eight bearings."""
 
     def __init__(self, nav: Navigator) -> None:
         self.nav = nav
 
-    def free_behind(self, pose: Pose, distance: float) -> bool:
+    def room(self, pose: Pose, bearing_deg: float, horizon: float) -> float:
+        """How far (up to `horizon`) the cells stay open along a bearing relative to the heading."""
         grid = self.nav.grid
         open_cells = grid.open_cells(key_mask(self.nav.keys_held))
-        back = math.radians(pose.angle_deg + 180.0)
-        steps = max(1, int(math.ceil(distance / (grid.cell / 2))))
-        for i in range(1, steps + 1):
-            d = distance * i / steps
-            cell = grid.cell_of(pose.x + d * math.cos(back), pose.y + d * math.sin(back))
+        a = math.radians(pose.angle_deg + bearing_deg)
+        step = grid.cell / 2
+        d = step
+        while d <= horizon:
+            cell = grid.cell_of(pose.x + d * math.cos(a), pose.y + d * math.sin(a))
             if cell is None or not open_cells[grid.flat(cell)]:
-                return False
-        return True
+                return d - step
+            d += step
+        return horizon
+
+    def free_behind(self, pose: Pose, distance: float) -> bool:
+        return self.room(pose, 180.0, distance) >= distance
 
 
 def navigator_header(nav: Navigator) -> dict:
@@ -92,7 +104,7 @@ def doom_lane(cfg, engine) -> Lane:
     report = DoomSituation(engine.units, ground=GridGround(nav) if nav is not None else None)
     if nav is not None:
         report.set_reachability(lambda pickup_id: pickup_id not in nav.memory.given_up)
-    situation = DoomLaneSituation(report, nav)
+    situation = DoomLaneSituation(report, nav, horizon=3.0 * engine.units.units_per_metre)
     header = {"navigator": None if nav is None else navigator_header(nav)}
     motion = MotionSense(engine.units, nav)
     senses: list = [motion]

@@ -233,10 +233,14 @@ def _threat(o: ObjectInfo, pose: Pose, player_radius: float) -> Threat | None:
     t = (rx * o.vx + ry * o.vy) / speed2  # tics to the closest approach
     if t <= 0:
         return None
-    miss = math.hypot(rx - o.vx * t, ry - o.vy * t)
+    mx, my = rx - o.vx * t, ry - o.vy * t  # from the closest point of its flight to the pilot
+    miss = math.hypot(mx, my)
     if miss > 2 * (player_radius + PROJECTILE_RADIUS):
         return None
-    return Threat(o.id, o.name, math.hypot(rx, ry), relative_bearing(pose, o.x, o.y), t, miss)
+    if miss < 1e-6:  # dead centre: either side of its line will do
+        mx, my = -o.vy, o.vx
+    away = wrap_deg(math.degrees(math.atan2(my, mx)) - pose.angle_deg)
+    return Threat(o.id, o.name, math.hypot(rx, ry), relative_bearing(pose, o.x, o.y), t, miss, away)
 
 
 def _arms(v: dict[str, float]) -> list[Arm]:
