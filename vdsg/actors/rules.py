@@ -25,6 +25,8 @@ class RuleThresholds:
     heal_below: float = 0.5  # of full health, a health pickup anywhere in view
     heal_near_below: float = 0.8  # of full health, when the pickup is near
     heal_near_m: float = 4.0
+    heal_worth: float = 0.1  # of full health: a smaller pickup is worth a detour only when near
+    danger_m: float = 8.0  # an enemy in view this close comes before any pickup
     retreat_health_below: float = 0.25
     dodge_within_s: float = 1.0
     search_after_hit_s: float = 2.0
@@ -73,8 +75,11 @@ class RuleActor:
         m = u.units_per_metre
 
         p = best_health(f, m)
-        if p is not None:
-            if f.health < t.heal_below * full or (f.health < t.heal_near_below * full and p.distance < t.heal_near_m * m):
+        threatened = any(e.distance < t.danger_m * m for e in seen)
+        if p is not None and not threatened:
+            near = p.distance < t.heal_near_m * m
+            worth = p.amount >= t.heal_worth * full or near
+            if worth and (f.health < t.heal_below * full or (f.health < t.heal_near_below * full and near)):
                 out[Goal.HEAL] = f"health {f.health:.0f} and a {p.name} in view {p.distance / m:.1f} m away"
 
         if seen:
@@ -101,7 +106,10 @@ class RuleActor:
             facing = ", facing the pilot" if e.faces_pilot else ""
             out[Goal.ATTACK] = f"a {e.kind} in view {e.distance / m:.1f} m away, {abs(e.bearing_deg):.0f}° {side}{facing}"
 
-        if not seen and self._last_hit_tic is not None and f.tic - self._last_hit_tic <= t.search_after_hit_s * u.tics_per_second:
+        # Turning to find a shooter is worth it only with a gun to answer it: with a blade alone
+        # the pilot would stop to look, be shot again, and look again.
+        recently_hit = self._last_hit_tic is not None and f.tic - self._last_hit_tic <= t.search_after_hit_s * u.tics_per_second
+        if not seen and recently_hit and ranged:
             out[Goal.SEARCH] = "hit without an enemy in view"
 
         resupply = self._resupply_reason(f)
