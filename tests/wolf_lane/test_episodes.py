@@ -52,3 +52,19 @@ def test_map_one_is_cleared_through_its_doors_and_the_gold_door(tmp_path):
     ledger = run.extras["doors"]
     assert ledger.door_presses >= 3 and 0 < ledger.share < 0.5
     assert audit(record).passed
+
+
+def test_the_same_senses_run_on_wolf_in_tiles(tmp_path):
+    """The odometer, the stuck rule and the eye ride the Wolf lane as they ride DOOM's; the pace the
+    odometer settles at is the engine's own run thrust (RUNMOVE · MOVESCALE per tic, 8 tics, in tiles)."""
+    from vdsg.engines.wolf.constants import MOVESCALE, RUNMOVE, TILEGLOBAL
+    from vdsg.lanes.senses import MotionSense
+
+    run, summary, record = play(tmp_path, 1, seed=1, timeout_s=20.0)
+    assert isinstance(run.referee.actuator.escape, MotionSense)
+    last = [json.loads(t) for t in record.read_text().splitlines() if '"decision"' in t][-1]
+    odometer = last["senses"]["odometer"]
+    run_thrust = RUNMOVE * MOVESCALE * run.engine.units.tics_per_decision / TILEGLOBAL
+    assert odometer["settled_after"] is not None
+    assert odometer["pace"] == pytest.approx(run_thrust, rel=0.05)
+    assert 0.0 <= last["senses"]["eye"]["agreement"] <= 1.0

@@ -34,6 +34,7 @@ class Units:
     player_radius: float  # in the engine's length unit
     fov_deg: float  # horizontal field of view of the rendered frame
     full_health: float = 100.0  # the health a fresh pilot has, in the engine's own points
+    coasts: bool = False  # the player keeps momentum after the command stops (DOOM: yes; Wolf3D: no)
 
     @property
     def seconds_per_decision(self) -> float:

@@ -142,6 +142,7 @@ class VizDoomEngine:
             player_radius=PLAYER_RADIUS,
             fov_deg=FOV_DEG,
             full_health=100.0,
+            coasts=True,  # P_XYMovement keeps momentum, shed by friction each tic
         )
         self._game = self._start(visible)
         self._vd = __import__("vizdoom")

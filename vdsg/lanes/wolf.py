@@ -22,6 +22,7 @@ from vdsg.engines.wolf.constants import TICS_PER_SECOND
 from vdsg.errors import EngineError
 from vdsg.facts import Facts, Pickup
 from vdsg.lanes import Lane
+from vdsg.lanes.senses import EyeSense, MotionSense
 from vdsg.navigator import pickups as nav_pickups
 from vdsg.navigator.wolf_navigator import WolfNavigator
 from vdsg.navigator.wolf_sentences import DOOR_PHRASES, is_door_sentence
@@ -59,8 +60,16 @@ def wolf_lane(cfg, engine: WolfEngine) -> Lane:
     if nav is not None:
         report.set_reachability(lambda pickup_id: pickup_id not in nav.memory.given_up)
     header = {"navigator": None if nav is None else navigator_header(nav), "doors": DOOR_DEFINITION}
+    # The same senses as on DOOM, in tiles: the odometer and the stuck rule as the actuator's
+    # escape, and the eye taught by the renderer's own ray per column.
+    motion = MotionSense(engine.units, nav)
+    senses: list = [motion]
+    if cfg.eye:
+        from vdsg.senses.teacher_wolf import WolfTeacher
+
+        senses.append(EyeSense(engine.units, WolfTeacher(engine.units), odometer=motion.odometer))
     return Lane(situation=WolfLaneSituation(report, nav, ledger),
-                router=WolfRouter(nav) if nav is not None else None,
+                router=WolfRouter(nav) if nav is not None else None, escape=motion, senses=tuple(senses),
                 header=header, hooks=Hooks(on_decision=[ledger.on_decision]),
                 extras={"navigator": nav, "doors": ledger})
 
