@@ -18,6 +18,7 @@ from __future__ import annotations
 import multiprocessing
 import os
 import signal
+import time
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass, field, replace
@@ -132,6 +133,11 @@ class _Pool:
         self._drain_started()
         for process in self.processes.values():
             process.join(timeout=10.0)  # the executor is stopping them; their exit codes tell who died
+        # The executor's own thread reaps the same processes: when its waitpid wins the race, ours
+        # sees no child and the exit code appears only once that thread has stored it.
+        deadline = time.monotonic() + 5.0
+        while any(p.exitcode is None for p in self.processes.values()) and time.monotonic() < deadline:
+            time.sleep(0.01)
         pid = self.pids.get(episode.seed)
         code = self.processes[pid].exitcode if pid in self.processes else None
         if pid is not None and code not in STOPPED_BY_POOL:
@@ -145,7 +151,9 @@ class _Pool:
         if tries >= MAX_ATTEMPTS:
             return audit_row(failed_row(episode.seed, f"{why} in {tries} attempts"), episode.record_path)
         record = Path(episode.record_path)
-        if record.exists():
+        if record.exists() and record.stat().st_size == 0:
+            record.unlink()  # stopped between creating its record and writing the header: nothing to keep
+        elif record.exists():
             record.rename(record.with_name(f"{record.stem}.stopped-{tries}{record.suffix}"))
         return None
 
