@@ -15,7 +15,7 @@ from typing import Protocol
 
 from vdsg.decision import Admission
 from vdsg.engines.base import Units
-from vdsg.facts import CLEARANCE_BEARINGS, Arm, Enemy, Facts, Pickup, best_health, relative_bearing
+from vdsg.facts import CLEARANCE_BEARINGS, Arm, Enemy, Facts, Pickup, best_health, relative_bearing, suspects
 from vdsg.spec import BUTTONS, Button, Goal, SLOT_OF, select_button
 from vdsg.spec.mask import ButtonVector
 
@@ -253,10 +253,9 @@ class Actuator:
         return Motion(-1.0, 0.0, e.bearing_deg), f"away from {e.kind} #{e.id} {self.units.metres(e.distance):.1f} m", "", f"enemy {e.id}"
 
     def _search(self, f: Facts) -> tuple[Motion, str, str, str]:
-        reach = self.units.units_per_metre * 25
-        suspects = [e for e in f.enemies if not e.in_view and e.faces_pilot and e.distance <= reach]
-        if suspects:
-            e = min(suspects, key=lambda e: e.distance)
+        likely = suspects(f, self.units.units_per_metre)
+        if likely:
+            e = likely[0]
             target = f"toward {e.kind} #{e.id} {self.units.metres(e.distance):.1f} m {_side(e.bearing_deg)}"
             return Motion(0.0, 0.0, e.bearing_deg), target, "most likely responsible: facing the pilot, in range", f"enemy {e.id}"
         turn = 45.0 * self._scan_side

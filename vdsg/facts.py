@@ -142,6 +142,17 @@ class Facts:
 CLEARANCE_BEARINGS: tuple[float, ...] = (0.0, 45.0, 90.0, 135.0, 180.0, -135.0, -90.0, -45.0)
 
 
+SUSPECT_REACH_M = 25.0  # an unseen enemy farther than this is not taken for the one shooting
+
+
+def suspects(f: Facts, units_per_metre: float) -> list[Enemy]:
+    """Enemies on the radar but not in view that face the pilot within reach, nearest first: the
+    ones most likely to be shooting it when it is hit with no enemy in view."""
+    reach = SUSPECT_REACH_M * units_per_metre
+    return sorted((e for e in f.enemies if not e.in_view and e.faces_pilot and e.distance <= reach),
+                  key=lambda e: e.distance)
+
+
 def best_health(f: Facts, units_per_metre: float) -> Pickup | None:
     """The health pickup in view worth the most per metre of the way (None when none is in view)."""
     seen = [p for p in f.pickups if p.kind is PickupKind.HEALTH and p.in_view]

@@ -113,3 +113,14 @@ def test_search_is_wanted_after_a_hit_only_with_a_gun_to_answer() -> None:
     blade = RuleActor(DOOM_LIKE)
     blade.propose(facts(tic=100, damage=10.0, arms=(KNIFE,)), everything)
     assert Goal.SEARCH not in blade.wanted(facts(tic=104, arms=(KNIFE,)))
+
+
+def test_no_search_toward_a_suspect_the_pilot_has_given_up_on() -> None:
+    """Turning to a futile enemy would see it, leave it alone, turn back and be hit again: a loop."""
+    everything = frozenset(Goal)
+    hidden = replace(enemy(5.0, 120.0), in_view=False)
+    actor = RuleActor(DOOM_LIKE)
+    actor.propose(facts(tic=100, damage=10.0, enemies=[hidden]), everything)
+    assert Goal.SEARCH in actor.wanted(facts(tic=104, enemies=[hidden]))
+    actor._futile[hidden.id] = 10_000  # engaged long enough with no shot on target
+    assert Goal.SEARCH not in actor.wanted(facts(tic=104, enemies=[hidden]))

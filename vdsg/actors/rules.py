@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 from vdsg.actors.base import Proposal
 from vdsg.engines.base import Units
-from vdsg.facts import Facts, best_health
+from vdsg.facts import Facts, best_health, suspects
 from vdsg.spec import GOALS, PRIORITY, PRIORITY_SCORES, Goal
 
 WANTED_LIFT = 100.0  # larger than any gap between priority scores
@@ -109,7 +109,11 @@ class RuleActor:
         # Turning to find a shooter is worth it only with a gun to answer it: with a blade alone
         # the pilot would stop to look, be shot again, and look again.
         recently_hit = self._last_hit_tic is not None and f.tic - self._last_hit_tic <= t.search_after_hit_s * u.tics_per_second
-        if not seen and recently_hit and ranged:
+        # Nor when the suspect the actuator turns to (the nearest) is one the pilot has given up on:
+        # it would turn to it, see it, leave it alone (futile), turn back to the route, be hit, and
+        # turn to it again.
+        likely = suspects(f, m)
+        if not seen and recently_hit and ranged and not (likely and self._is_futile(likely[0].id, f.tic)):
             out[Goal.SEARCH] = "hit without an enemy in view"
 
         resupply = self._resupply_reason(f)
