@@ -17,8 +17,14 @@ $(STAMP): $(BIN)/python pyproject.toml
 test: $(STAMP)
 	$(BIN)/python -m pytest -q
 
+# The main job: one episode of Freedoom E1M1 (skill 3) under a standing order, then its record audited.
+PLAY_ORDER ?= only use the shotgun
+PLAY_SEED  ?= 1
+PLAY_RUN   := runs/play-$(shell date +%Y%m%d-%H%M%S)
+
 play: $(STAMP)
-	$(BIN)/vdsg check-spec
+	$(BIN)/vdsg play --seed $(PLAY_SEED) --order "$(PLAY_ORDER)" --record $(PLAY_RUN)/record.jsonl
+	$(BIN)/vdsg audit $(PLAY_RUN)/record.jsonl
 
 check-spec: $(STAMP)
 	$(BIN)/vdsg check-spec
