@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
-import math
+from dataclasses import replace
+
+import numpy as np
 
 from vdsg.actuator import Steer
 from vdsg.engines.base import Observation, Pose
-from dataclasses import replace
-
 from vdsg.facts import CLEARANCE_BEARINGS, Facts, Pickup
 from vdsg.lanes import Lane
 from vdsg.lanes.senses import DoomTeacherAdapter, EyeSense, MotionSense
@@ -56,8 +56,7 @@ class DoomLaneSituation:
                 self.nav.key_taken(colour)
             self._keys = facts.keys_held
         if self.ground is not None:
-            room = tuple(self.ground.room(facts.pose, b, self.horizon) for b in CLEARANCE_BEARINGS)
-            facts = replace(facts, clearance=room)
+            facts = replace(facts, clearance=self.ground.rooms(facts.pose, CLEARANCE_BEARINGS, self.horizon))
         return facts
 
 
@@ -67,19 +66,25 @@ class GridGround:
     def __init__(self, nav: Navigator) -> None:
         self.nav = nav
 
-    def room(self, pose: Pose, bearing_deg: float, horizon: float) -> float:
-        """How far (up to `horizon`) the cells stay open along a bearing relative to the heading."""
+    def rooms(self, pose: Pose, bearings_deg: tuple[float, ...], horizon: float) -> tuple[float, ...]:
+        """How far (up to `horizon`) the cells stay open along each bearing relative to the heading,
+        sampled every half cell (all bearings at once: one look at the grid's open cells)."""
         grid = self.nav.grid
         open_cells = grid.open_cells(key_mask(self.nav.keys_held))
-        a = math.radians(pose.angle_deg + bearing_deg)
         step = grid.cell / 2
-        d = step
-        while d <= horizon:
-            cell = grid.cell_of(pose.x + d * math.cos(a), pose.y + d * math.sin(a))
-            if cell is None or not open_cells[grid.flat(cell)]:
-                return d - step
-            d += step
-        return horizon
+        d = np.arange(1, int(horizon // step) + 1) * step  # (S,) distances along each ray
+        a = np.radians(pose.angle_deg + np.asarray(bearings_deg, dtype=float))[:, None]  # (B, 1)
+        ix = np.floor((pose.x + d * np.cos(a) - grid.origin[0]) / grid.cell).astype(np.int64)
+        iy = np.floor((pose.y + d * np.sin(a) - grid.origin[1]) / grid.cell).astype(np.int64)
+        inside = (ix >= 0) & (ix < grid.nx) & (iy >= 0) & (iy < grid.ny)
+        flat = np.where(inside, iy * grid.nx + ix, 0)
+        ok = inside & open_cells[flat]  # (B, S)
+        first_closed = np.where(ok.all(axis=1), d.size, np.argmin(ok, axis=1))
+        room = np.where(first_closed == d.size, horizon, first_closed * step)  # the last open sample
+        return tuple(float(r) for r in room)
+
+    def room(self, pose: Pose, bearing_deg: float, horizon: float) -> float:
+        return self.rooms(pose, (bearing_deg,), horizon)[0]
 
     def free_behind(self, pose: Pose, distance: float) -> bool:
         return self.room(pose, 180.0, distance) >= distance
