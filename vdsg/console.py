@@ -74,12 +74,18 @@ def _n(value: Any) -> str:
     return "unknown" if value is None else f"{value:.0f}"
 
 
+def _kills(s: Mapping[str, Any]) -> str:
+    if s.get("kills_by_pilot") is not None:
+        return f"kills {_n(s.get('kills_by_pilot'))}, all by the pilot (the engine counts only the pilot's)"
+    return f"kills on the map {_n(s.get('kills_map'))} (the engine's count: it includes monsters killing each other)"
+
+
 def format_summary(s: Mapping[str, Any]) -> str:
     lines = [
         f"outcome: {s.get('outcome')} after {s.get('decisions')} decisions, {s.get('game_time_s') or 0:.1f} s of game time",
         f"damage dealt {_n(s.get('damage_dealt'))} ({_n(s.get('shots_on_target'))} shots on target), "
         f"damage taken {_n(s.get('damage_taken'))}, health at the end {_n(s.get('health_end'))}",
-        f"kills on the map {_n(s.get('kills_map'))} (the engine's count: it includes monsters killing each other)",
+        _kills(s),
     ]
     death = s.get("death")
     if death:

@@ -163,9 +163,10 @@ class WolfEngine:
         g, c = world.game, world.counters
         counters = {
             "kills": float(g.killcount), "kill_total": float(g.killtotal),
-            # the runtime's names: the map's kill count (Wolf3D enemies never kill each other, so it
-            # is the pilot's own), and shots that hit
-            "kills_map": float(g.killcount), "shots_on_target": float(c.shots_hit),
+            # the runtime's names: the map's kill count, which is the pilot's own (Wolf3D enemies
+            # never kill each other: killcount rises only in the player's attacks), and shots that hit
+            "kills_map": float(g.killcount), "kills_by_pilot": float(g.killcount),
+            "shots_on_target": float(c.shots_hit),
             "damage_dealt": float(c.damage_dealt), "damage_taken": float(c.damage_taken),
             "shots_fired": float(c.shots_fired), "shots_hit": float(c.shots_hit),
             "treasure": float(g.treasurecount), "treasure_total": float(g.treasuretotal),
