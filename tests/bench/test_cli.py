@@ -26,6 +26,15 @@ def test_no_seeds_is_refused(capsys, tmp_path):
     assert "--seeds must be at least 1, not `0`" in refused(capsys, ["--seeds", "0", "--out", str(tmp_path)])
 
 
+def test_map_and_maps_together_are_refused(capsys, tmp_path):
+    assert "either --map or --maps" in refused(capsys, ["--map", "E1M1", "--maps", "E1M2", "--out", str(tmp_path)])
+
+
+def test_an_unknown_map_among_several_is_refused_before_any_episode(capsys, tmp_path):
+    assert "E9M9" in refused(capsys, ["--maps", "E1M1", "E9M9", "--out", str(tmp_path)])
+    assert not list(tmp_path.glob("*.jsonl"))
+
+
 def test_no_workers_is_refused(capsys, tmp_path):
     assert "--workers must be at least 1" in refused(capsys, ["--workers", "0", "--out", str(tmp_path)])
 
@@ -81,3 +90,19 @@ def test_json_is_one_object_with_a_row_per_episode(capsys, tmp_path):
     assert row["outcome"] == "timed out" and row["audit_passed"] and row["damage_dealt"] == 0
     assert report["config"]["orders"] == ["hold fire"] and report["summary"]["episodes"] == 1
     assert "[1/1] seed 7: timed out after" in captured.err
+
+
+@pytest.mark.engine
+def test_a_short_real_bench_over_several_wolf_maps(capsys, tmp_path):
+    code = main(["bench", "--engine", "wolf", "--maps", "1", "2", "--seeds", "2", "--timeout", "3", "--workers", "2",
+                 "--json", "--out", str(tmp_path)])
+    captured = capsys.readouterr()
+    assert code == 0, captured.err
+    report = json.loads(captured.out)
+    assert report["maps"] == ["1", "2"]
+    assert [(r["map"], r["seed"]) for r in report["rows"]] == [("1", 1), ("1", 2), ("2", 1), ("2", 2)]
+    assert all(r["audit_passed"] for r in report["rows"])
+    assert set(report["summary"]["by_map"]) == {"1", "2"}
+    assert sorted(p.name for p in tmp_path.glob("*.jsonl")) == ["1-seed-1.jsonl", "1-seed-2.jsonl",
+                                                               "2-seed-1.jsonl", "2-seed-2.jsonl"]
+    assert re.search(r"^\[\d/4\] 2 seed 1: ", captured.err, re.M)

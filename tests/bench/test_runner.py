@@ -79,3 +79,12 @@ def test_ctrl_c_stops_the_pool_and_returns_the_rows_so_far(tmp_path):
     for r in report["rows"]:
         assert r["outcome"] == "interrupted" and r["audit_passed"] and audit(r["record"]).has_summary
     assert not (tmp_path / "seed-3.jsonl").exists()
+
+
+def test_several_maps_give_one_episode_per_map_and_seed_each_named_apart(tmp_path):
+    episodes = episodes_for(RunConfig(engine="wolf"), [1, 2], tmp_path, maps=["1", "3"])
+    assert [(e.map, e.seed, e.config.map, e.config.seed) for e in episodes] == [
+        ("1", 1, "1", 1), ("1", 2, "1", 2), ("3", 1, "3", 1), ("3", 2, "3", 2)]
+    assert len({e.key for e in episodes}) == 4 and episodes[2].record_path == str(tmp_path / "3-seed-1.jsonl")
+    one = episodes_for(RunConfig(engine="wolf"), [1], tmp_path, maps=["2"])
+    assert one[0].map is None and one[0].config.map == "2" and one[0].key == "seed-1"

@@ -112,3 +112,22 @@ def test_the_json_report_is_plain_data():
     assert [r["seed"] for r in back["rows"]] == [1, 2, 3, 4, 5, 6]
     assert back["rows"][2]["death"]["source"] == "DoomImp" and back["rows"][0]["cleared"] is True
     assert back["summary"]["cleared"] == 2
+
+
+def test_several_maps_get_a_map_column_and_a_line_each_in_the_summary():
+    several = [Row(1, "exit reached", 12.0, 100, audit_passed=True, map="1"),
+               Row(1, "died", 30.0, 250, audit_passed=True, map="2", death=IMP),
+               Row(2, "exit reached", 20.0, 180, audit_passed=True, map="2")]
+    s = summarise(several)
+    assert s["by_map"]["1"]["cleared"] == 1 and s["by_map"]["2"]["cleared"] == 1
+    assert s["by_map"]["2"]["episodes"] == 2 and s["by_map"]["2"]["median_game_time_cleared_s"] == 20.0
+    table = format_table(several).splitlines()
+    assert table[0].split()[:2] == ["map", "seed"]
+    assert [line.split()[:2] for line in table[2:]] == [["1", "1"], ["2", "1"], ["2", "2"]]
+    text = format_summary(s)
+    assert "  1: cleared 1/1" in text and "  2: cleared 1/2" in text
+    assert progress_line(1, 3, several[1]).startswith("[1/3] 2 seed 1: died after 30.0 s")
+
+
+def test_one_map_has_neither_a_map_column_nor_by_map():
+    assert "by_map" not in summarise(rows()) and not format_table(rows()).startswith("map")

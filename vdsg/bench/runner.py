@@ -53,8 +53,15 @@ class BenchResult:
     interrupted: bool = False
 
 
-def episodes_for(config: RunConfig, seeds: Sequence[int], out_dir: Path) -> list[Episode]:
-    return [Episode(s, replace(config, seed=s), str(out_dir / f"seed-{s}.jsonl")) for s in seeds]
+def episodes_for(config: RunConfig, seeds: Sequence[int], out_dir: Path,
+                 maps: Sequence[str] | None = None) -> list[Episode]:
+    """Every seed on the config's map (records `seed-N.jsonl`), or on each of several maps (records
+    `<map>-seed-N.jsonl`, map by map)."""
+    if not maps or len(maps) == 1:
+        one = replace(config, map=maps[0]) if maps else config
+        return [Episode(s, replace(one, seed=s), str(out_dir / f"seed-{s}.jsonl")) for s in seeds]
+    return [Episode(s, replace(config, seed=s, map=m), str(out_dir / f"{m}-seed-{s}.jsonl"), map=m)
+            for m in maps for s in seeds]
 
 
 def run_bench(
@@ -66,7 +73,7 @@ def run_bench(
 ) -> BenchResult:
     """Play every episode on at most `workers` processes; `on_row` is called as each one finishes."""
     result = BenchResult(requested=len(episodes))
-    attempts = {e.seed: 0 for e in episodes}
+    attempts = {e.key: 0 for e in episodes}
     todo = list(episodes)
 
     def finish(row: Row) -> None:
@@ -76,7 +83,7 @@ def run_bench(
 
     while todo and not result.interrupted:
         for e in todo:
-            attempts[e.seed] += 1
+            attempts[e.key] += 1
         todo = _Pool(todo, workers, play, attempts, finish, result).run()
     return result
 
@@ -89,7 +96,7 @@ class _Pool:
         context = multiprocessing.get_context("spawn")
         self.started = context.SimpleQueue()
         self.stopping = context.Event()
-        self.pids: dict[int, int] = {}  # seed → the pid that started it
+        self.pids: dict[str, int] = {}  # episode key → the pid that started it
         self.executor = ProcessPoolExecutor(max_workers=max(1, min(workers, len(todo))), mp_context=context,
                                             initializer=init_worker, initargs=(self.started, self.stopping))
         self.futures: dict[Future, Episode] = {self.executor.submit(run_episode, play, e): e for e in todo}
@@ -126,7 +133,7 @@ class _Pool:
         except BrokenProcessPool:
             return self._after_break(episode)
         except Exception as exc:  # e.g. an episode that cannot be sent to a worker
-            return audit_row(failed_row(episode.seed, one_line(exc)), episode.record_path)
+            return audit_row(failed_row(episode.seed, one_line(exc), map=episode.map), episode.record_path)
         return row if row is not None else self._again(episode, "never started")
 
     def _after_break(self, episode: Episode) -> Row | None:
@@ -138,18 +145,20 @@ class _Pool:
         deadline = time.monotonic() + 5.0
         while any(p.exitcode is None for p in self.processes.values()) and time.monotonic() < deadline:
             time.sleep(0.01)
-        pid = self.pids.get(episode.seed)
+        pid = self.pids.get(episode.key)
         code = self.processes[pid].exitcode if pid in self.processes else None
         if pid is not None and code not in STOPPED_BY_POOL:
-            row = failed_row(episode.seed, f"the worker process died during this episode (exit code {code})")
+            row = failed_row(episode.seed, f"the worker process died during this episode (exit code {code})",
+                             map=episode.map)
             return audit_row(row, episode.record_path)
         return self._again(episode, "stopped each time by another worker's death" if pid is not None else "never started")
 
     def _again(self, episode: Episode, why: str) -> Row | None:
         """None (play it again on a fresh pool) while attempts remain; else an `engine failed` row."""
-        tries = self.attempts[episode.seed]
+        tries = self.attempts[episode.key]
         if tries >= MAX_ATTEMPTS:
-            return audit_row(failed_row(episode.seed, f"{why} in {tries} attempts"), episode.record_path)
+            return audit_row(failed_row(episode.seed, f"{why} in {tries} attempts", map=episode.map),
+                             episode.record_path)
         record = Path(episode.record_path)
         if record.exists() and record.stat().st_size == 0:
             record.unlink()  # stopped between creating its record and writing the header: nothing to keep
@@ -159,8 +168,8 @@ class _Pool:
 
     def _drain_started(self) -> None:
         while not self.started.empty():
-            seed, pid = self.started.get()
-            self.pids[seed] = pid
+            key, pid = self.started.get()
+            self.pids[key] = pid
 
     def _stop(self) -> list[Row]:
         """Ctrl-C: cancel what has not started, ask the running workers to stop, collect their rows.
@@ -185,7 +194,8 @@ class _Pool:
                 if future.result() is not None:
                     rows.append(future.result())
             elif Path(episode.record_path).exists():
-                stub = Row(episode.seed, Outcome.INTERRUPTED.value, error="stopped before it wrote a summary")
+                stub = Row(episode.seed, Outcome.INTERRUPTED.value, error="stopped before it wrote a summary",
+                           map=episode.map)
                 rows.append(audit_row(stub, episode.record_path))
         return rows
 

@@ -59,6 +59,7 @@ class Row:
     audit_passed: bool | None = None  # None: there was no record to audit
     audit: str | None = None
     wall_s: float | None = None
+    map: str | None = None  # set when the bench plays several maps
 
     @property
     def cleared(self) -> bool:
@@ -116,7 +117,25 @@ def failed_row(seed: int, error: str, **extra: Any) -> Row:
 
 
 def summarise(rows: Sequence[Row], requested: int | None = None) -> dict[str, Any]:
-    """Clear rate, median game times, outcomes, deaths by attributed source, audit results."""
+    """Clear rate, median game times, outcomes, deaths by attributed source, audit results; with
+    several maps, the same for each map under `by_map` (seeds in the lists are then the map's)."""
+    maps = _maps(rows)
+    out = _summary(rows, requested)
+    if maps:
+        out["by_map"] = {m: _summary([r for r in rows if r.map == m]) for m in maps}
+    return out
+
+
+def _maps(rows: Sequence[Row]) -> list[str]:
+    """The maps of a several-map bench, in the order first seen; empty for a one-map bench."""
+    return list(dict.fromkeys(r.map for r in rows if r.map is not None))
+
+
+def _order(r: Row) -> tuple:
+    return (r.map or "", r.seed)
+
+
+def _summary(rows: Sequence[Row], requested: int | None = None) -> dict[str, Any]:
     ran = [r for r in rows if r.game_time_s is not None]
     cleared = [r for r in rows if r.cleared]
     deaths = Counter(r.death.source for r in rows if r.death is not None)
@@ -152,12 +171,15 @@ RIGHT = {"seed", "game s", "kills (map)", "dealt", "taken", "on target"}
 
 
 def format_table(rows: Sequence[Row]) -> str:
-    """One line per episode, in seed order, under a header; columns sized to their contents."""
-    cells = [COLUMNS] + [_cells(r) for r in sorted(rows, key=lambda r: r.seed)]
-    widths = [max(len(line[i]) for line in cells) for i in range(len(COLUMNS))]
+    """One line per episode, in seed order (map by map, with a map column, when there are several),
+    under a header; columns sized to their contents."""
+    several = bool(_maps(rows))
+    columns = (("map",) if several else ()) + COLUMNS
+    cells = [columns] + [((r.map or "",) if several else ()) + _cells(r) for r in sorted(rows, key=_order)]
+    widths = [max(len(line[i]) for line in cells) for i in range(len(columns))]
     out = []
     for line in cells:
-        parts = [c.rjust(w) if name in RIGHT else c.ljust(w) for c, w, name in zip(line, widths, COLUMNS)]
+        parts = [c.rjust(w) if name in RIGHT else c.ljust(w) for c, w, name in zip(line, widths, columns)]
         out.append("  ".join(parts).rstrip())
     out.insert(1, "  ".join("-" * w for w in widths))
     return "\n".join(out)
@@ -210,6 +232,14 @@ def format_summary(summary: Mapping[str, Any]) -> str:
     lines.append(f"audit: {verdict}" + (f"; FAILED: seeds {_seeds(failed)}" if failed else ""))
     if summary["engine_failed_seeds"]:
         lines.append(f"engine failed: seeds {_seeds(summary['engine_failed_seeds'])}")
+    for name, part in (summary.get("by_map") or {}).items():
+        rate = f"{part['cleared']}/{part['episodes']}"
+        extra = [f"median {_seconds(part['median_game_time_cleared_s'])} cleared"]
+        if part["audit_failed_seeds"]:
+            extra.append(f"audit FAILED: seeds {_seeds(part['audit_failed_seeds'])}")
+        if part["engine_failed_seeds"]:
+            extra.append(f"engine failed: seeds {_seeds(part['engine_failed_seeds'])}")
+        lines.append(f"  {name}: cleared {rate}, " + ", ".join(extra))
     return "\n".join(lines)
 
 
@@ -233,9 +263,10 @@ def progress_line(done: int, total: int, row: Row) -> str:
             text += f" ({row.error})"
     if row.audit_passed is False:
         text += f"; audit {row.audit}"
-    return f"[{done}/{total}] seed {row.seed}: {text}"
+    where = f"{row.map} seed {row.seed}" if row.map is not None else f"seed {row.seed}"
+    return f"[{done}/{total}] {where}: {text}"
 
 
 def report_json(rows: Sequence[Row], summary: Mapping[str, Any], meta: Mapping[str, Any]) -> dict[str, Any]:
     """The one JSON object `--json` prints: what ran, a row per episode, the summary."""
-    return {**meta, "rows": [r.to_json() for r in sorted(rows, key=lambda r: r.seed)], "summary": dict(summary)}
+    return {**meta, "rows": [r.to_json() for r in sorted(rows, key=_order)], "summary": dict(summary)}

@@ -36,11 +36,20 @@ _stopping: Any = None  # set by the parent on Ctrl-C: start no further episode
 
 @dataclass(frozen=True)
 class Episode:
-    """One seed to play: the run's configuration (with that seed) and where its record goes."""
+    """One seed to play: the run's configuration (with that seed and map) and where its record goes.
+
+    `map` is set when a bench plays several maps (the same seed then recurs, once per map);
+    `key`, the record's file stem, names the episode uniquely either way.
+    """
 
     seed: int
     config: RunConfig
     record_path: str
+    map: str | None = None
+
+    @property
+    def key(self) -> str:
+        return Path(self.record_path).stem
 
 
 Player = Callable[[Episode], dict]
@@ -97,15 +106,16 @@ def run_episode(play: Player, episode: Episode) -> Row | None:
                 if _stopping is not None and _stopping.is_set():
                     return None
                 if _started is not None:
-                    _started.put((episode.seed, os.getpid()))
+                    _started.put((episode.key, os.getpid()))
                 summary = play(episode)
-                row = row_from_summary(episode.seed, summary, record=episode.record_path)
+                row = row_from_summary(episode.seed, summary, record=episode.record_path, map=episode.map)
             except KeyboardInterrupt:  # stopped while the run was being built, before the referee's loop
                 if not record.exists():
                     return None
-                row = Row(episode.seed, Outcome.INTERRUPTED.value, error="interrupted before its first decision")
+                row = Row(episode.seed, Outcome.INTERRUPTED.value, error="interrupted before its first decision",
+                          map=episode.map)
             except Exception as exc:  # a worker must answer with a row whatever went wrong in it
-                row = failed_row(episode.seed, one_line(exc))
+                row = failed_row(episode.seed, one_line(exc), map=episode.map)
     except _Terminated:
         os._exit(TERMINATED_EXIT)  # the engine is closed; the pool that sent SIGTERM reads no result
     return audit_row(replace(row, wall_s=round(time.perf_counter() - started, 2)), episode.record_path)

@@ -1,4 +1,5 @@
-"""`vdsg bench`: many seeds in parallel worker processes, every record audited, a table of outcomes.
+"""`vdsg bench`: many seeds (on one map or several) in parallel worker processes, every record
+audited, a table of outcomes.
 
 Exit 0 when every episode ran to an outcome of its own (exit reached, died or timed out) and every
 record passed the audit; 1 when a record failed the audit or an episode was interrupted by its
@@ -13,6 +14,7 @@ import json
 import os
 import sys
 import time
+from dataclasses import replace
 from pathlib import Path
 
 from vdsg.bench.runner import episodes_for, run_bench
@@ -25,13 +27,15 @@ from vdsg.orders_desk import Desk
 from vdsg.session import RunConfig, build_run
 
 NAME = "bench"
-HELP = "play many seeds in parallel; audit every record; a table of outcomes, deaths and a summary"
+HELP = "play many seeds (and maps) in parallel; audit every record; a table of outcomes, deaths and a summary"
 
 RAN = {Outcome.EXIT_REACHED.value, Outcome.DIED.value, Outcome.TIMED_OUT.value}
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_engine_arguments(parser)
+    parser.add_argument("--maps", nargs="+", metavar="MAP",
+                        help="several maps, every seed on each (instead of --map), e.g. --maps E1M1 E1M2")
     parser.add_argument("--seeds", type=int, default=10, metavar="N", help="how many episodes (default 10)")
     parser.add_argument("--seed-base", type=int, default=1, metavar="S", help="the first seed; seeds are S..S+N-1 (default 1)")
     parser.add_argument("--workers", type=int, metavar="N", help="worker processes (default: one per core)")
@@ -45,9 +49,11 @@ def run(args: argparse.Namespace) -> int:
     _check_orders(config)
     out_dir = _out_dir(args.out)
     seeds = list(range(args.seed_base, args.seed_base + args.seeds))
-    episodes = episodes_for(config, seeds, out_dir)
+    maps = list(dict.fromkeys(args.maps)) if args.maps else None
+    episodes = episodes_for(config, seeds, out_dir, maps)
     _refuse_existing(episodes, out_dir)
-    _preflight(config)
+    for m in maps or [config.map]:
+        _preflight(replace(config, map=m))
     _make_dir(out_dir)
     workers = min(args.workers or os.cpu_count() or 1, len(episodes))
     print(f"bench: {len(episodes)} episodes on {workers} worker(s), records in {out_dir}/", file=sys.stderr, flush=True)
@@ -64,7 +70,7 @@ def run(args: argparse.Namespace) -> int:
     summary = summarise(result.rows, requested=result.requested)
     meta = {
         "config": {k: v for k, v in config.to_json().items() if k != "seed"},
-        "seeds": seeds, "workers": workers, "out": str(out_dir), "interrupted": result.interrupted,
+        "seeds": seeds, "maps": maps or [config.map], "workers": workers, "out": str(out_dir), "interrupted": result.interrupted,
         "wall_s": round(time.perf_counter() - started, 1),
     }
     report = report_json(result.rows, summary, meta)
@@ -86,6 +92,8 @@ def _check_arguments(args: argparse.Namespace) -> None:
         raise VdsgError(f"--seed-base must not be negative, not `{args.seed_base}`")
     if args.workers is not None and args.workers < 1:
         raise VdsgError(f"--workers must be at least 1, not `{args.workers}`")
+    if args.maps and args.map is not None:
+        raise VdsgError("give either --map or --maps, not both")
     if not args.timeout > 0:
         raise VdsgError(f"--timeout must be positive, not `{args.timeout:g}`")
 
