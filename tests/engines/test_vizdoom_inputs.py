@@ -42,6 +42,13 @@ def assert_one_line_error(result, *words: str) -> str:
     return lines[0]
 
 
+@pytest.mark.parametrize("limit", ["-5", "0", "nan", "inf"])
+def test_a_time_limit_that_is_not_a_positive_number_is_one_line_and_exit_2(tmp_path, limit):
+    result = vdsg_cli("play", "--timeout", limit, cwd=tmp_path)
+    assert_one_line_error(result, "--timeout must be a positive number of seconds", f"`{limit}`")
+    assert not (tmp_path / "runs").exists()
+
+
 @pytest.mark.parametrize(
     "args, words",
     [
@@ -52,8 +59,10 @@ def assert_one_line_error(result, *words: str) -> str:
         (("--skill", "0"), ("skill `0`", "1..5")),
         (("--skill", "6"), ("skill `6`", "1..5")),
         (("--resolution", "800x600"), ("resolution `800x600`", "320x240", "640x480")),
+        (("--seed", "-1"), ("--seed must not be negative", "`-1`")),
     ],
-    ids=["missing-iwad", "missing-pwad", "unknown-map", "not-a-map-name", "skill-0", "skill-6", "resolution"],
+    ids=["missing-iwad", "missing-pwad", "unknown-map", "not-a-map-name", "skill-0", "skill-6", "resolution",
+         "negative-seed"],
 )
 def test_bad_play_input_is_one_line_and_exit_2(tmp_path, args, words):
     result = vdsg_cli("play", *args, *SHORT, cwd=tmp_path)

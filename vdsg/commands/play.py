@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import math
 import signal
 import sys
 import threading
@@ -10,7 +11,7 @@ from pathlib import Path
 
 from vdsg.console import Console
 from vdsg.engines.base import Outcome
-from vdsg.errors import IntakeError, RecordError
+from vdsg.errors import IntakeError, RecordError, VdsgError
 from vdsg.record import default_path
 from vdsg.session import ACTORS, ENGINES, RunConfig, build_run
 
@@ -54,6 +55,13 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def config_from(args: argparse.Namespace, seed: int | None = None) -> RunConfig:
+    """The RunConfig of the command line; a time limit that is not a positive number of seconds,
+    or a negative seed, is refused here (one line, exit 2) before any engine starts."""
+    if not (math.isfinite(args.timeout) and args.timeout > 0):
+        raise VdsgError(f"--timeout must be a positive number of seconds, not `{args.timeout:g}`")
+    chosen = args.seed if seed is None else seed
+    if chosen < 0:
+        raise VdsgError(f"--seed must not be negative, not `{chosen}`")
     return RunConfig(
         engine=args.engine, iwad=args.iwad, pwads=tuple(args.wad), map=args.map, skill=args.skill,
         resolution=args.resolution, seed=args.seed if seed is None else seed, timeout_s=args.timeout,
