@@ -54,6 +54,7 @@ def test_bench_on_wolf_writes_audited_records(tmp_path, capsys):
     (["--skill", "7"], "difficulty `7` is not one of 0, 1, 2, 3"),
     (["--iwad", "DOOM.WAD"], "--iwad and --wad are DOOM options"),
     (["--data", "/nonexistent/wolf"], "data directory `/nonexistent/wolf` does not exist"),
+    (["--resolution", "640x480"], "--resolution is a DOOM option"),
 ])
 def test_bad_wolfenstein_arguments_are_one_line_and_exit_two(tmp_path, capsys, argv, message):
     code = main(["play", "--engine", "wolf", *argv, "--record", str(tmp_path / "r.jsonl")])

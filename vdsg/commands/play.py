@@ -34,7 +34,7 @@ def add_engine_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--wad", metavar="PATH", action="append", default=[], help="a PWAD to add (repeatable)")
     parser.add_argument("--map", help="DOOM: E1M1 (default) or MAP01; Wolfenstein: 1 (default), 2, ...")
     parser.add_argument("--skill", type=int, help="DOOM 1..5 (default 3); Wolfenstein 0..3 (default 2)")
-    parser.add_argument("--resolution", default="320x240", help="DOOM: 320x240 (default) or 640x480")
+    parser.add_argument("--resolution", help="DOOM: 320x240 (default) or 640x480")
     parser.add_argument("--data", metavar="DIR", help="Wolfenstein: a folder with your own MAPHEAD/GAMEMAPS/VSWAP")
     parser.add_argument("--actor", choices=ACTORS, default="rules", help="who proposes goals (default: the rule policy)")
     parser.add_argument("--order", action="append", default=[], metavar="TEXT", help="a standing order, e.g. 'hold fire' (repeatable)")
@@ -62,9 +62,11 @@ def config_from(args: argparse.Namespace, seed: int | None = None) -> RunConfig:
     chosen = args.seed if seed is None else seed
     if chosen < 0:
         raise VdsgError(f"--seed must not be negative, not `{chosen}`")
+    if args.resolution is not None and args.engine == "wolf":
+        raise VdsgError("--resolution is a DOOM option; the Wolfenstein engine renders Wolf3D's 320x200 view")
     return RunConfig(
         engine=args.engine, iwad=args.iwad, pwads=tuple(args.wad), map=args.map, skill=args.skill,
-        resolution=args.resolution, seed=args.seed if seed is None else seed, timeout_s=args.timeout,
+        resolution=args.resolution or RunConfig.resolution, seed=chosen, timeout_s=args.timeout,
         actor=args.actor, orders=tuple(args.order), data_dir=args.data, visible=getattr(args, "visible", False),
         eye=not args.no_eye,
     )
