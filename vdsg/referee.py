@@ -163,8 +163,10 @@ class Referee:
                     break
                 self._apply_inbox(self._decisions, obs.tic / units.tics_per_second)
                 command = self._decide(obs)
-                obs = self.engine.step(command, units.tics_per_decision)
+                # Counted once made and recorded: a step the engine fails or Ctrl-C cuts short still
+                # leaves its decision line, and the summary's count is the record's.
                 self._decisions += 1
+                obs = self.engine.step(command, units.tics_per_decision)
         except KeyboardInterrupt:
             outcome, error = Outcome.INTERRUPTED, "interrupted by the operator"
         except EngineError as exc:

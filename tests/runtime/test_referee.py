@@ -8,7 +8,7 @@ from vdsg.audit import audit
 from vdsg.spec import TRANSLATION, Button
 from vdsg.spec.buttons import from_names
 
-from .fixtures import SHOTGUN_AT, fake_run
+from .fixtures import ARENA, SHOTGUN_AT, fake_run
 
 
 def decisions(path):
@@ -95,3 +95,36 @@ def test_the_executed_buttons_are_the_recorded_ones(tmp_path):
         orders = [order_from_json(o) for o in r["orders"]]
         masked = mask_command(command_from_json(r["buttons"]), atoms, orders)
         assert pressed_names(masked.pressed) == r["masked"]["pressed"]
+
+
+def test_an_engine_that_fails_mid_run_leaves_a_summary_counting_every_recorded_decision(tmp_path):
+    from vdsg.engines.fake import FakeEngine
+    from vdsg.errors import EngineError
+
+    class Failing(FakeEngine):
+        steps = 0
+
+        def step(self, command, tics):
+            Failing.steps += 1
+            if Failing.steps == 12:
+                raise EngineError("the engine process died")
+            return super().step(command, tics)
+
+    from vdsg.actors.rules import RuleActor
+    from vdsg.actuator import Actuator
+    from vdsg.console import Console
+    from vdsg.orders_desk import Desk
+    from vdsg.record import RecordWriter
+    from vdsg.referee import Referee
+    from vdsg.situation.fake import FakeSituation
+
+    engine = Failing(things=ARENA, timeout_tics=800)
+    path = tmp_path / "record.jsonl"
+    with RecordWriter(path) as record:
+        referee = Referee(engine, FakeSituation(engine.units), RuleActor(engine.units), Actuator(engine.units), Desk(),
+                          record=record, console=Console("quiet"))
+        summary = referee.run(1, [])
+    assert summary["outcome"] == "engine failed" and "died" in summary["error"]
+    report = audit(path)
+    assert report.passed and report.has_summary
+    assert summary["decisions"] == report.decisions == len(decisions(path)) == 12
