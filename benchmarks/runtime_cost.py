@@ -259,7 +259,7 @@ class StageClock:
 # Pipeline order (vdsg/referee.py: Referee._decide); a nested stage follows its parent.
 STAGE_ORDER = (
     "order desk", "situation report", "per-object facts (enemies, pickups)", "range profile (depth)",
-    "label columns", "ground behind (grid)", "navigator heights", "atoms from facts", "spec admit", "actor",
+    "label columns", "ground around (grid)", "navigator heights", "atoms from facts", "spec admit", "actor",
     "actuator", "navigator plan", "damage ledger", "senses", "facts to_json", "spec mask", "record write",
     "record read-back", "console", "garbage collector",
 )
@@ -303,7 +303,7 @@ def instrument_stages(stages: StageClock) -> Callable[[Any], None]:
             nav.update_heights = stages.timed("navigator heights", nav.update_heights, "situation report")
             nav.plan = stages.timed("navigator plan", nav.plan, "actuator")
         if inner is not None and getattr(inner, "ground", None) is not None:
-            inner.ground.free_behind = stages.timed("ground behind (grid)", inner.ground.free_behind, "situation report")
+            inner.ground.rooms = stages.timed("ground around (grid)", inner.ground.rooms, "situation report")
         ref.actor.propose = stages.timed("actor", ref.actor.propose)
         ref.actuator.act = stages.timed("actuator", ref.actuator.act)
         ref.ledger.observe = stages.timed("damage ledger", ref.ledger.observe)

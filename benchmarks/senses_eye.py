@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import argparse
 import math
-import subprocess
 import time
 import sys
 from pathlib import Path
@@ -25,16 +24,8 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from tests.senses.doom_walk import DOOM_UNITS, walk  # noqa: E402
+from benchmarks.eye_report import class_line, eps_medians, machine, pct  # noqa: E402
 from vdsg.senses.classes import THINGS  # noqa: E402
-
-
-def machine() -> str:
-    out = subprocess.run(["lscpu"], capture_output=True, text=True).stdout
-    return next((line.split(":", 1)[1].strip() for line in out.splitlines() if line.startswith("Model name")), "unknown")
-
-
-def pct(x: float | None) -> str:
-    return "  —  " if x is None else f"{100 * x:5.1f}%"
 
 
 def report_seed(seed: int, decisions: int, resolution: str) -> dict:
@@ -55,11 +46,7 @@ def report_seed(seed: int, decisions: int, resolution: str) -> dict:
           f"teach median {np.median(result.teach_ms):.2f} ms; {result.deaths} deaths; "
           f"{1000 * result.stuck_events / result.decisions:.0f} stuck events per 1000 decisions")
     for c in THINGS:
-        recall = confusion[c, c] / confusion[c].sum() if confusion[c].sum() else None
-        precision = confusion[c, c] / confusion[:, c].sum() if confusion[:, c].sum() else None
-        eye_eps, law_eps, n, k = row["eps"][c]
-        print(f"   {c.word:7s} columns {confusion[c].sum():6d}  recall {pct(recall)}  precision {pct(precision)}  "
-              f"ε {pct(eye_eps)} (law {pct(law_eps)}, n={n}, k̂={'—' if k is None else f'{k:.1f}'})")
+        print("   " + class_line(c, confusion, *row["eps"][c]))
     return row
 
 
@@ -74,11 +61,7 @@ def pooled(rows: list[dict]) -> None:
           f"look median {np.median(looks):.2f} ms, p90 {np.percentile(looks, 90):.2f} ms over {looks.size} looks during play "
           f"({np.median(alone):.2f} ms median alone, {alone.size} looks); "
           f"stuck events per 1000 decisions {1000 * sum(r['stuck'] for r in rows) / sum(r['decisions'] for r in rows):.0f}")
-    for c in THINGS:
-        eps = [r["eps"][c][0] for r in rows if r["eps"][c][0] is not None]
-        law = [r["eps"][c][1] for r in rows if r["eps"][c][1] is not None]
-        print(f"   {c.word:7s} ε median over seeds {pct(float(np.median(eps)) if eps else None)} "
-              f"(law {pct(float(np.median(law)) if law else None)})")
+    eps_medians(rows, "   ")
 
 
 def main() -> int:

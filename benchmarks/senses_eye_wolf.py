@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import argparse
 import math
-import subprocess
 import sys
 import time
 from pathlib import Path
@@ -26,6 +25,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+from benchmarks.eye_report import class_line, eps_medians, machine, pct  # noqa: E402
 from tests.senses.test_eye_wolf import walk  # noqa: E402
 from vdsg.engines.wolf.engine import UNITS  # noqa: E402
 from vdsg.senses.classes import THINGS, Seen  # noqa: E402
@@ -33,15 +33,6 @@ from vdsg.senses.quantiser import WORKING_ROWS  # noqa: E402
 from vdsg.senses.teacher_wolf import predicted_k_rows  # noqa: E402
 
 PREDICTED_K = predicted_k_rows(218, 200)
-
-
-def machine() -> str:
-    out = subprocess.run(["lscpu"], capture_output=True, text=True).stdout
-    return next((line.split(":", 1)[1].strip() for line in out.splitlines() if line.startswith("Model name")), "unknown")
-
-
-def pct(x: float | None) -> str:
-    return "  —  " if x is None or (isinstance(x, float) and math.isnan(x)) else f"{100 * x:5.1f}%"
 
 
 def k_rows(eye, cls: Seen) -> float | None:
@@ -70,15 +61,8 @@ def report_seed(map_number: int, seed: int, decisions: int) -> dict:
           f"teach median {np.median(result.teach_ms):.2f} ms; the teacher placed {placed} of the "
           f"{result.sprite_columns} sprite columns, {result.sprite_rangeable} with their whole height")
     for c in THINGS:
-        print("     " + class_line(c, s.confusion, *row["eps"][c]))
+        print("     " + class_line(c, s.confusion, *row["eps"][c], k_unit="rows·tiles"))
     return row
-
-
-def class_line(c: Seen, confusion: np.ndarray, eye_eps, law_eps, n, k) -> str:
-    recall = confusion[c, c] / confusion[c].sum() if confusion[c].sum() else None
-    precision = confusion[c, c] / confusion[:, c].sum() if confusion[:, c].sum() else None
-    return (f"{c.word:7s} columns {confusion[c].sum():6d}  recall {pct(recall)}  precision {pct(precision)}  "
-            f"ε {pct(eye_eps)} (law {pct(law_eps)}, n={n}, k̂={'—' if k is None else f'{k:.1f}'} rows·tiles)")
 
 
 def pooled(map_number: int, rows: list[dict]) -> dict:
@@ -91,11 +75,7 @@ def pooled(map_number: int, rows: list[dict]) -> dict:
           f"(per seed {', '.join(pct(r['agreement']).strip() for r in rows)}); walls k̂ {min(k):.2f}–{max(k):.2f} "
           f"rows·tiles vs predicted {PREDICTED_K:.1f}; look median {np.median(looks):.2f} ms "
           f"(p90 {np.percentile(looks, 90):.2f}) over {looks.size} looks during play, {np.median(alone):.2f} ms alone")
-    for c in THINGS:
-        eps = [r["eps"][c][0] for r in rows if r["eps"][c][0] is not None]
-        law = [r["eps"][c][1] for r in rows if r["eps"][c][1] is not None]
-        print(f"     {c.word:7s} ε median over seeds {pct(float(np.median(eps)) if eps else None)} "
-              f"(law {pct(float(np.median(law)) if law else None)})")
+    eps_medians(rows, "     ")
     return {"map": map_number, "agreement": agreed / confusion.sum(), "looks": looks}
 
 

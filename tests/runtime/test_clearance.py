@@ -37,7 +37,7 @@ def test_a_wall_ahead_bounds_the_room_ahead_and_not_behind() -> None:
     east = ground.rooms(Pose(400.0, 128.0, 0.0), CLEARANCE_BEARINGS, 96.0)
     assert east[CLEARANCE_BEARINGS.index(0.0)] < 96.0  # the east wall is 112 away, less the body
     assert east[CLEARANCE_BEARINGS.index(180.0)] == 96.0
-    assert ground.free_behind(Pose(100.0, 128.0, 180.0), 32.0) is True  # facing west, room behind
+    assert ground.rooms(Pose(100.0, 128.0, 180.0), (180.0,), 32.0)[0] >= 32.0  # facing west, room behind
 
 
 def test_rooms_match_the_walk_on_e1m1() -> None:

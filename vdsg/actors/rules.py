@@ -106,14 +106,14 @@ class RuleActor:
             facing = ", facing the pilot" if e.faces_pilot else ""
             out[Goal.ATTACK] = f"a {e.kind} in view {e.distance / m:.1f} m away, {abs(e.bearing_deg):.0f}° {side}{facing}"
 
-        # Turning to find a shooter is worth it only with a gun to answer it: with a blade alone
-        # the pilot would stop to look, be shot again, and look again.
+        # Turning to find a shooter is worth it only with a gun to answer it (with a blade alone the
+        # pilot would stop to look, be shot again, and look again), and not when the suspect the
+        # actuator turns to (the nearest) is one the pilot has given up on: it would see it, leave
+        # it alone, turn back to the route, be hit, and turn to it again.
         recently_hit = self._last_hit_tic is not None and f.tic - self._last_hit_tic <= t.search_after_hit_s * u.tics_per_second
-        # Nor when the suspect the actuator turns to (the nearest) is one the pilot has given up on:
-        # it would turn to it, see it, leave it alone (futile), turn back to the route, be hit, and
-        # turn to it again.
         likely = suspects(f, m)
-        if not seen and recently_hit and ranged and not (likely and self._is_futile(likely[0].id, f.tic)):
+        given_up = bool(likely) and self._is_futile(likely[0].id, f.tic)
+        if not seen and recently_hit and ranged and not given_up:
             out[Goal.SEARCH] = "hit without an enemy in view"
 
         resupply = self._resupply_reason(f)

@@ -94,8 +94,6 @@ def _check_arguments(args: argparse.Namespace) -> None:
         raise VdsgError(f"--workers must be at least 1, not `{args.workers}`")
     if args.maps and args.map is not None:
         raise VdsgError("give either --map or --maps, not both")
-    if not args.timeout > 0:
-        raise VdsgError(f"--timeout must be positive, not `{args.timeout:g}`")
 
 
 def _check_orders(config: RunConfig) -> None:

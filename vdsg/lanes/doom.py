@@ -2,13 +2,11 @@
 
 from __future__ import annotations
 
-from dataclasses import replace
-
 import numpy as np
 
 from vdsg.actuator import Steer
 from vdsg.engines.base import Observation, Pose
-from vdsg.facts import CLEARANCE_BEARINGS, Facts, Pickup
+from vdsg.facts import Facts, Pickup
 from vdsg.lanes import Lane
 from vdsg.lanes.senses import DoomTeacherAdapter, EyeSense, MotionSense
 from vdsg.navigator.door_rays import DoorRays
@@ -40,11 +38,9 @@ class NavRouter:
 class DoomLaneSituation:
     """The DOOM situation report, after telling the navigator what changed (heights, keys)."""
 
-    def __init__(self, report: DoomSituation, nav: Navigator | None, horizon: float = 0.0) -> None:
+    def __init__(self, report: DoomSituation, nav: Navigator | None) -> None:
         self.inner = report
         self.nav = nav
-        self.ground = GridGround(nav) if nav is not None else None
-        self.horizon = horizon  # how far to look for open ground around the pilot
         self._keys: frozenset[str] = frozenset()
 
     def report(self, obs: Observation) -> Facts:
@@ -55,13 +51,11 @@ class DoomLaneSituation:
             for colour in facts.keys_held - self._keys:
                 self.nav.key_taken(colour)
             self._keys = facts.keys_held
-        if self.ground is not None:
-            facts = replace(facts, clearance=self.ground.rooms(facts.pose, CLEARANCE_BEARINGS, self.horizon))
         return facts
 
 
 class GridGround:
-    """Open ground around the pilot, from the navigator's grid: behind it, and along eight bearings."""
+    """Open ground around the pilot, from the navigator's grid (the situation report's Ground)."""
 
     def __init__(self, nav: Navigator) -> None:
         self.nav = nav
@@ -83,12 +77,6 @@ class GridGround:
         room = np.where(first_closed == d.size, horizon, first_closed * step)  # the last open sample
         return tuple(float(r) for r in room)
 
-    def room(self, pose: Pose, bearing_deg: float, horizon: float) -> float:
-        return self.rooms(pose, (bearing_deg,), horizon)[0]
-
-    def free_behind(self, pose: Pose, distance: float) -> bool:
-        return self.room(pose, 180.0, distance) >= distance
-
 
 def navigator_header(nav: Navigator) -> dict:
     check = nav.exit_check
@@ -109,7 +97,7 @@ def doom_lane(cfg, engine) -> Lane:
     report = DoomSituation(engine.units, ground=GridGround(nav) if nav is not None else None)
     if nav is not None:
         report.set_reachability(lambda pickup_id: pickup_id not in nav.memory.given_up)
-    situation = DoomLaneSituation(report, nav, horizon=3.0 * engine.units.units_per_metre)
+    situation = DoomLaneSituation(report, nav)
     header = {"navigator": None if nav is None else navigator_header(nav)}
     motion = MotionSense(engine.units, nav)
     senses: list = [motion]

@@ -15,7 +15,7 @@ import numpy as np
 
 from vdsg.engines.base import Observation, Pose, Units
 from vdsg.engines.vizdoom import DoomDetail, ObjectInfo
-from vdsg.facts import Arm, Enemy, Facts, Pickup, PickupKind, Threat, relative_bearing, wrap_deg
+from vdsg.facts import CLEARANCE_BEARINGS, Arm, Enemy, Facts, Pickup, PickupKind, Threat, relative_bearing, wrap_deg
 from vdsg.spec import SLOT_OF, Weapon
 
 MONSTER_RADIUS: dict[str, float] = {
@@ -83,9 +83,10 @@ RANGE_SECTORS = 64
 
 
 class Ground(Protocol):
-    """What the report asks of the navigator: is there walkable ground behind the pilot?"""
+    """What the report asks of the navigator: how far the ground stays walkable along bearings
+    relative to the pilot's heading (up to a horizon)."""
 
-    def free_behind(self, pose: Pose, distance: float) -> bool: ...
+    def rooms(self, pose: Pose, bearings_deg: tuple[float, ...], horizon: float) -> tuple[float, ...]: ...
 
 
 @dataclass
@@ -95,7 +96,8 @@ class DoomSituation:
     units: Units
     ground: Ground | None = None
     radar_range_m: float = 30.0
-    retreat_room_m: float = 1.5
+    retreat_room_m: float = 1.5  # ground behind: this much open straight back
+    clearance_m: float = 3.0  # how far to look for open ground along CLEARANCE_BEARINGS
     _last_damage_taken: float = 0.0
     _keys_held: set[str] = field(default_factory=set)
     _keys_seen: dict[int, tuple[str, float, float]] = field(default_factory=dict)
@@ -131,7 +133,12 @@ class DoomSituation:
         enemies.sort(key=lambda e: e.distance)
         pickups.sort(key=lambda p: p.distance)
         in_hand = _in_hand(v, carried)
-        behind = self.ground.free_behind(pose, self.units.units_per_metre * self.retreat_room_m) if self.ground else False
+        # One look at the ground along eight bearings gives both the clearance and the ground behind.
+        m = self.units.units_per_metre
+        clearance = None
+        if self.ground is not None:
+            clearance = self.ground.rooms(pose, CLEARANCE_BEARINGS, max(self.clearance_m, self.retreat_room_m) * m)
+        behind = clearance is not None and clearance[CLEARANCE_BEARINGS.index(180.0)] >= self.retreat_room_m * m
         return Facts(
             tic=obs.tic,
             pose=pose,
@@ -150,6 +157,7 @@ class DoomSituation:
             counters=dict(obs.counters),
             wanted_weapons=self._wanted_weapons(pickups, carried),
             resupply_ids=self._resupply(pickups, v, carried),
+            clearance=clearance,
         )
 
     # --- what is worth fetching ----------------------------------------------------------------

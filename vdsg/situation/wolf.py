@@ -98,7 +98,7 @@ class WolfSituation:
                                       self.units.player_radius),
             keys_held=frozenset(d.player.keys),
             range_profile=range_profile(d, pose, self.sectors),
-            counters=neutral_counters(obs.counters),
+            counters=dict(obs.counters),  # the engine reports the runtime's names itself
             wanted_weapons=wanted,
             resupply_ids=wanted + self._ammo(pickups, d.player.ammo),
         )
@@ -166,14 +166,6 @@ def column_span(d: WolfDetail, uid: int) -> tuple[int, int] | None:
     """Leftmost and rightmost frame column where the teacher shows this sprite, or None."""
     columns = np.flatnonzero(d.teacher.sprite_id == uid)
     return (int(columns[0]), int(columns[-1])) if columns.size else None
-
-
-def neutral_counters(counters: dict[str, float]) -> dict[str, float]:
-    """The engine's counters plus the engine-neutral names the rest of the runtime reads."""
-    out = dict(counters)
-    out["kills_map"] = counters.get("kills", 0.0)
-    out["shots_on_target"] = counters.get("shots_hit", 0.0)
-    return out
 
 
 def range_profile(d: WolfDetail, pose: Pose, sectors: int = RANGE_SECTORS) -> tuple[float, ...]:
