@@ -111,10 +111,10 @@ class RuleActor:
         # actuator turns to (the nearest) is one the pilot has given up on: it would see it, leave
         # it alone, turn back to the route, be hit, and turn to it again.
         recently_hit = self._last_hit_tic is not None and f.tic - self._last_hit_tic <= t.search_after_hit_s * u.tics_per_second
-        likely = suspects(f, m)
-        given_up = bool(likely) and self._is_futile(likely[0].id, f.tic)
-        if not seen and recently_hit and ranged and not given_up:
-            out[Goal.SEARCH] = "hit without an enemy in view"
+        if not seen and recently_hit and ranged:
+            likely = suspects(f, m)
+            if not (likely and self._is_futile(likely[0].id, f.tic)):
+                out[Goal.SEARCH] = "hit without an enemy in view"
 
         resupply = self._resupply_reason(f)
         if resupply:
