@@ -25,7 +25,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from tests.senses.doom_walk import DOOM_UNITS, walk  # noqa: E402
 from benchmarks.eye_report import class_line, eps_medians, machine, pct  # noqa: E402
-from vdsg.senses.classes import THINGS  # noqa: E402
+from vdsg.senses.classes import THINGS, Seen  # noqa: E402
 
 
 def report_seed(seed: int, decisions: int, resolution: str) -> dict:
@@ -61,6 +61,7 @@ def pooled(rows: list[dict]) -> None:
           f"look median {np.median(looks):.2f} ms, p90 {np.percentile(looks, 90):.2f} ms over {looks.size} looks during play "
           f"({np.median(alone):.2f} ms median alone, {alone.size} looks); "
           f"stuck events per 1000 decisions {1000 * sum(r['stuck'] for r in rows) / sum(r['decisions'] for r in rows):.0f}")
+    print(f"   a labeller that always said \"wall\" would agree on {pct(confusion[Seen.WALL].sum() / named)} of the same columns")
     eps_medians(rows, "   ")
 
 

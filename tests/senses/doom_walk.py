@@ -32,7 +32,7 @@ from vdsg.senses.teacher_doom import DoomTeacher
 from vdsg.stuck import StuckGuard
 
 # DOOM through ViZDoom, as the adapter declares it (doom-facts §2.1: 32 units ≈ 1 m, radius 16).
-DOOM_UNITS = Units("map unit", 32.0, 35.0, 4, 16.0, 90.0)
+DOOM_UNITS = Units("map unit", 32.0, 35.0, 4, 16.0, 90.0, coasts=True, flashes=True)
 RUN_COMMAND = 50.0  # ViZDoom's forward delta for running (doom-facts §1.6)
 
 

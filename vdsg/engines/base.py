@@ -35,6 +35,9 @@ class Units:
     fov_deg: float  # horizontal field of view of the rendered frame
     full_health: float = 100.0  # the health a fresh pilot has, in the engine's own points
     coasts: bool = False  # the player keeps momentum after the command stops (DOOM: yes; Wolf3D: no)
+    # The renderer blends the whole view toward one colour for a moment when the player is hit or
+    # picks something up (DOOM's red and gold palettes: yes; the bundled Wolf3D renderer: no).
+    flashes: bool = False
 
     @property
     def seconds_per_decision(self) -> float:

@@ -143,6 +143,7 @@ class VizDoomEngine:
             fov_deg=FOV_DEG,
             full_health=100.0,
             coasts=True,  # P_XYMovement keeps momentum, shed by friction each tic
+            flashes=True,  # the red (hurt) and gold (pickup) palettes tint the whole view
         )
         self._game = self._start(visible)
         self._vd = __import__("vizdoom")

@@ -56,9 +56,11 @@ class EdgeModel:
         p = (self.counts + self.alpha) / (self.counts + self.alpha).sum(axis=1, keepdims=True)
         return np.log(p[1]) - np.log(p[0])
 
-    def boundary_evidence(self, bins: np.ndarray) -> np.ndarray:
-        """(R+1, C): evidence for a segment boundary just above row r; 0 at the view's edges."""
+    def boundary_evidence(self, bins: np.ndarray, levels: np.ndarray | None = None) -> np.ndarray:
+        """(R+1, C): evidence for a segment boundary just above row r; 0 at the view's edges.
+
+        levels: change_levels(bins) when the caller has it already."""
         rows, columns = bins.shape
         out = np.zeros((rows + 1, columns))
-        out[1:rows] = self.log_odds()[change_levels(bins)]
+        out[1:rows] = self.log_odds()[change_levels(bins) if levels is None else levels]
         return out

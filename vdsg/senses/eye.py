@@ -1,10 +1,11 @@
 """The eye: a second witness that sees from the rendered frame alone, taught by the first.
 
-One look: crop the status bar, shrink to 64×40 by nearest sample, quantise into 512 bins, label
-every column with the thing class that best explains its rows (labelling.py), group equal
+One look: crop the status bar, shrink to 64×40 by nearest sample, lift a screen-wide flash on an
+engine that draws one (veil.py), quantise into 512 bins, label every column with the thing class
+that best explains its rows by colour and texture (labelling.py, texture.py), group equal
 columns into cards, range each labelled thing from its apparent height (ranging.py), and give a
 per-column range profile for the stuck escape. Learning: a teacher's Lesson adds pixels to the
-class histograms, column labels to the prior, and (h, d⊥) pairs to k̂. Scoring: every look can be
+class histograms (colour and texture), column labels to the prior, and (h, d⊥) pairs to k̂. Scoring: every look can be
 compared with the lesson of the same frame *before* learning from it, so the agreement it reports
 is a prediction, never a recall.
 
@@ -15,7 +16,7 @@ on DOOM) is the only part that knows an engine.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -23,13 +24,15 @@ from vdsg.engines.base import Units
 from vdsg.senses.base import Reading
 from vdsg.senses.cards import Card, make_cards, with_teacher
 from vdsg.senses.classes import CLASSES, ClassModels, ModelSettings, Seen
-from vdsg.senses.edges import EdgeModel
+from vdsg.senses.edges import EdgeModel, change_levels
 from vdsg.senses.labelling import ColumnLabels, label_columns, thing_heights
 from vdsg.senses.lesson import Lesson
 from vdsg.senses.odometer import Odometer
 from vdsg.senses.quantiser import WORKING_COLUMNS, WORKING_ROWS, Quantiser, shrink
 from vdsg.senses.ranging import Ranger, RangeProfile, RangingSettings, column_bearings_deg
 from vdsg.senses.scoring import Comparison, EyeScore, compare
+from vdsg.senses.texture import TextureModel, texture_codes
+from vdsg.senses.veil import Veil
 
 
 @dataclass(frozen=True)
@@ -37,6 +40,7 @@ class Look:
     """What one look saw. Distances are in the engine's length unit; NaN where the eye cannot range."""
 
     bins: np.ndarray  # (R, C) colour bins of the working image
+    codes: np.ndarray | None  # (R, C) texture codes of the working image (None without a texture model)
     labels: ColumnLabels
     distance_perp: np.ndarray  # (C,) d̂⊥
     distance: np.ndarray  # (C,) d̂ along each column's ray
@@ -49,6 +53,8 @@ class EyeSettings:
     models: ModelSettings = ModelSettings()
     ranging: RangingSettings = RangingSettings()
     quantiser: Quantiser = Quantiser()
+    veil: Veil | None = Veil()  # on an engine that flashes, lift a flash before quantising (None: never)
+    texture: bool = True  # add the texture model's evidence to the colour's
     self_rate: float = 0.05  # how fast the learned mask of the pilot's own weapon follows the teacher
     recent_s: float = 10.0  # "lately" for the console's agreement, in game seconds
 
@@ -74,6 +80,7 @@ class Eye:
         self.models = ClassModels(settings.models)
         self.ranger = Ranger(settings.ranging)
         self.edges = EdgeModel()
+        self.texture = TextureModel(settings.models) if settings.texture else None
         self.score = EyeScore(recent_frames=max(1, math.ceil(settings.recent_s / units.seconds_per_decision)))
         self.bearings_deg = column_bearings_deg(WORKING_COLUMNS, units.fov_deg)
         self._cos = np.cos(np.radians(self.bearings_deg))
@@ -89,21 +96,27 @@ class Eye:
 
     def look(self, frame: np.ndarray) -> Look:
         """Label, range and card one rendered frame (H, W, 3) uint8 RGB."""
-        bins = self.quantiser.bins(shrink(frame, self.status_bar_rows))
+        working = shrink(frame, self.status_bar_rows)
+        if self.settings.veil is not None and self.units.flashes:
+            working = self.settings.veil.lift(working)
+        bins = self.quantiser.bins(working)
         mask = self.self_mask
+        vertical = change_levels(bins)
+        codes = texture_codes(bins, vertical) if self.texture is not None else None
         labels = label_columns(
             bins,
             self.models.evidence(),
             self.models.votes(),
             self.models.column_prior(),
             mask if mask.any() else None,
-            self.edges.boundary_evidence(bins),
+            self.edges.boundary_evidence(bins, vertical),
+            self.texture.evidence(codes) if codes is not None else None,
         )
         perp = self.ranger.perpendicular(labels.label, thing_heights(labels) / WORKING_ROWS)
         distance = perp / self._cos
         eta = self.odometer.eta_s if self.odometer is not None else None
         cards = make_cards(labels, bins, perp, self.units.fov_deg, self.quantiser, eta)
-        look = Look(bins, labels, perp, distance, cards, RangeProfile(self.bearings_deg, distance))
+        look = Look(bins, codes, labels, perp, distance, cards, RangeProfile(self.bearings_deg, distance))
         self.last = look
         return look
 
@@ -115,6 +128,8 @@ class Eye:
             self.models.add(cls, look.bins[lesson.pixel_class == cls])
         self.models.add_columns(lesson.column_label)
         self.edges.add(look.bins, lesson.pixel_class)
+        if self.texture is not None and look.codes is not None:
+            self.texture.add(look.codes, lesson.pixel_class)
         heights = lesson.heights
         for cls in CLASSES:
             cols = lesson.rangeable & (lesson.column_label == cls)
@@ -136,8 +151,7 @@ class Eye:
         if lesson is not None:
             self.compare(look, lesson)
             self.learn(look, lesson)
-            look = Look(look.bins, look.labels, look.distance_perp, look.distance,
-                        with_teacher(look.cards, lesson), look.profile)
+            look = replace(look, cards=with_teacher(look.cards, lesson))
             self.last = look
         return look
 

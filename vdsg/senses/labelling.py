@@ -54,12 +54,17 @@ def _cumulative(loglik: np.ndarray) -> np.ndarray:
     return out
 
 
-def pixel_evidence(bins: np.ndarray, evidence: np.ndarray, ignore: np.ndarray | None) -> np.ndarray:
-    """Per-pixel evidence for every class, shape (classes, R, C), from a (classes, bins) table.
+def pixel_evidence(
+    bins: np.ndarray, evidence: np.ndarray, ignore: np.ndarray | None, extra: np.ndarray | None = None
+) -> np.ndarray:
+    """Per-pixel evidence for every class, shape (classes, R, C), from a (classes, bins) table,
+    plus `extra` per-pixel evidence of the same shape when given (the texture model's).
 
     An ignored pixel (the pilot's own weapon) is evidence for no class, so it scores 0 everywhere.
     """
     loglik = evidence[:, bins]
+    if extra is not None:
+        loglik += extra
     if ignore is not None:
         loglik[:, ignore] = 0.0
     # With the eye level and between floor and ceiling, a ceiling is seen only above the horizon
@@ -78,15 +83,17 @@ def label_columns(
     log_prior: np.ndarray,
     ignore: np.ndarray | None = None,
     boundary: np.ndarray | None = None,
+    texture: np.ndarray | None = None,
 ) -> ColumnLabels:
     """Label every column of a working image of bins (R, C).
 
     evidence: (classes, bins) per-pixel log-likelihoods (ClassModels.evidence); votes: which classes
     may be a column's label; log_prior: per class, added once per column; boundary: (R+1, C)
-    evidence for a segment boundary just above each row (EdgeModel), added at the thing's two ends.
+    evidence for a segment boundary just above each row (EdgeModel), added at the thing's two ends;
+    texture: (classes, R, C) per-pixel evidence added to the colour's (TextureModel.evidence).
     """
     rows, columns = bins.shape
-    loglik = pixel_evidence(bins, evidence, ignore)
+    loglik = pixel_evidence(bins, evidence, ignore, texture)
     cum = np.zeros((loglik.shape[0], rows + 1, columns))
     np.cumsum(loglik, axis=1, out=cum[:, 1:])  # cum[k, r] = sum of rows < r
     ceiling, floor = cum[Seen.CEILING], cum[Seen.FLOOR]

@@ -81,7 +81,7 @@ class Quantiser:
         return int(mids[r]), int(mids[g]), int(mids[b])
 
     def colour_name(self, bin_index: int) -> str:
-        return colour_name(self.colour(bin_index))
+        return _colour_names(self.exponent)[int(bin_index)]
 
 
 @lru_cache(maxsize=8)
@@ -95,6 +95,13 @@ def _level_table(exponent: float) -> np.ndarray:
     edges = _edges(exponent)
     table = np.searchsorted(edges, np.arange(256), side="right") - 1
     return np.clip(table, 0, LEVELS - 1).astype(np.int16)
+
+
+@lru_cache(maxsize=8)
+def _colour_names(exponent: float) -> tuple[str, ...]:
+    """The colour word of every bin (a card names one per run, every look)."""
+    q = Quantiser(exponent)
+    return tuple(colour_name(q.colour(b)) for b in range(BINS))
 
 
 @lru_cache(maxsize=8)
