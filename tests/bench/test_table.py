@@ -129,5 +129,20 @@ def test_several_maps_get_a_map_column_and_a_line_each_in_the_summary():
     assert progress_line(1, 3, several[1]).startswith("[1/3] 2 seed 1: died after 30.0 s")
 
 
+def test_several_maps_name_the_map_of_each_failed_episode():
+    several = [Row(4, "died", 30.0, 250, audit_passed=False, map="E1M2", death=IMP),
+               Row(4, "exit reached", 20.0, 180, audit_passed=True, map="E1M1"),
+               failed_row(6, "vizdoom stopped", map="E1M1")]
+    s = summarise(several)
+    assert s["audit_failed_seeds"] == [{"map": "E1M2", "seed": 4}]
+    assert s["engine_failed_seeds"] == [{"map": "E1M1", "seed": 6}]
+    assert s["by_map"]["E1M2"]["audit_failed_seeds"] == [4], "under its map, a seed is enough"
+    text = format_summary(s)
+    assert "audit: 1/2 records passed; FAILED: E1M2 seed 4" in text
+    assert "engine failed: E1M1 seed 6" in text
+    assert "  E1M2: cleared 0/1, median — cleared, audit FAILED: seeds 4" in text
+    json.dumps(s, allow_nan=False)
+
+
 def test_one_map_has_neither_a_map_column_nor_by_map():
     assert "by_map" not in summarise(rows()) and not format_table(rows()).startswith("map")

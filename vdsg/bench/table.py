@@ -120,7 +120,7 @@ def summarise(rows: Sequence[Row], requested: int | None = None) -> dict[str, An
     """Clear rate, median game times, outcomes, deaths by attributed source, audit results; with
     several maps, the same for each map under `by_map` (seeds in the lists are then the map's)."""
     maps = _maps(rows)
-    out = _summary(rows, requested)
+    out = _summary(rows, requested, name_maps=bool(maps))
     if maps:
         out["by_map"] = {m: _summary([r for r in rows if r.map == m]) for m in maps}
     return out
@@ -135,7 +135,12 @@ def _order(r: Row) -> tuple:
     return (r.map or "", r.seed)
 
 
-def _summary(rows: Sequence[Row], requested: int | None = None) -> dict[str, Any]:
+def _failed(r: Row, name_maps: bool) -> int | dict[str, Any]:
+    """A failed episode as the summary lists it: its seed, or its map and seed when several maps ran."""
+    return {"map": r.map, "seed": r.seed} if name_maps else r.seed
+
+
+def _summary(rows: Sequence[Row], requested: int | None = None, name_maps: bool = False) -> dict[str, Any]:
     ran = [r for r in rows if r.game_time_s is not None]
     cleared = [r for r in rows if r.cleared]
     deaths = Counter(r.death.source for r in rows if r.death is not None)
@@ -154,8 +159,8 @@ def _summary(rows: Sequence[Row], requested: int | None = None) -> dict[str, Any
         "deaths_by_source": dict(deaths.most_common()),
         "damage_taken_by_source": {k: round(v, 1) for k, v in damage.most_common()},
         "audited": len(audited),
-        "audit_failed_seeds": [r.seed for r in audited if not r.audit_passed],
-        "engine_failed_seeds": [r.seed for r in rows if r.outcome == ENGINE_FAILED],
+        "audit_failed_seeds": [_failed(r, name_maps) for r in sorted(audited, key=_order) if not r.audit_passed],
+        "engine_failed_seeds": [_failed(r, name_maps) for r in sorted(rows, key=_order) if r.outcome == ENGINE_FAILED],
     }
 
 
@@ -229,16 +234,16 @@ def format_summary(summary: Mapping[str, Any]) -> str:
         lines.append("damage taken by attributed source: " + ", ".join(f"{s} {v:.0f}" for s, v in taken.items()))
     failed = summary["audit_failed_seeds"]
     verdict = f"{summary['audited'] - len(failed)}/{summary['audited']} records passed"
-    lines.append(f"audit: {verdict}" + (f"; FAILED: seeds {_seeds(failed)}" if failed else ""))
+    lines.append(f"audit: {verdict}" + (f"; FAILED: {_seeds(failed)}" if failed else ""))
     if summary["engine_failed_seeds"]:
-        lines.append(f"engine failed: seeds {_seeds(summary['engine_failed_seeds'])}")
+        lines.append(f"engine failed: {_seeds(summary['engine_failed_seeds'])}")
     for name, part in (summary.get("by_map") or {}).items():
         rate = f"{part['cleared']}/{part['episodes']}"
         extra = [f"median {_seconds(part['median_game_time_cleared_s'])} cleared"]
         if part["audit_failed_seeds"]:
-            extra.append(f"audit FAILED: seeds {_seeds(part['audit_failed_seeds'])}")
+            extra.append(f"audit FAILED: {_seeds(part['audit_failed_seeds'])}")
         if part["engine_failed_seeds"]:
-            extra.append(f"engine failed: seeds {_seeds(part['engine_failed_seeds'])}")
+            extra.append(f"engine failed: {_seeds(part['engine_failed_seeds'])}")
         lines.append(f"  {name}: cleared {rate}, " + ", ".join(extra))
     return "\n".join(lines)
 
@@ -247,8 +252,11 @@ def _seconds(value: float | None) -> str:
     return "—" if value is None else f"{value:.1f} s"
 
 
-def _seeds(seeds: Sequence[int]) -> str:
-    return ", ".join(str(s) for s in seeds)
+def _seeds(seeds: Sequence[int | Mapping[str, Any]]) -> str:
+    """`seeds 4, 6`, or with maps `E1M1 seed 4, E1M2 seed 6`."""
+    if all(isinstance(s, Mapping) for s in seeds):
+        return ", ".join(f"{s['map']} seed {s['seed']}" for s in seeds)
+    return "seeds " + ", ".join(str(s) for s in seeds)
 
 
 def progress_line(done: int, total: int, row: Row) -> str:
