@@ -4,7 +4,9 @@ It does not replay the engine (DOOM demos desync when anything changes). For eve
 recomputes A(s) from the recorded atoms, the receipts from the recorded orders, A_O(s) or the
 fallback, the executed goal from the recorded scores through spec.select, and the mask from the
 recorded actuator buttons — and checks each against what the line says. The hash chain catches an
-edit anywhere: the line after an edited one no longer carries the edited line's hash.
+edit anywhere: the line after an edited one no longer carries the edited line's hash. The last
+line is checked by its hash, the record's head, which the report gives for comparing with the head
+printed when the run ended.
 """
 
 from __future__ import annotations
@@ -37,6 +39,7 @@ class AuditReport:
     first_bad_line: int | None = None  # 1-based
     problem: str | None = None
     has_summary: bool = False
+    head: str | None = None  # SHA-256 of the last line, when the chain holds to the end
     notes: list[str] = field(default_factory=list)
 
     @property
@@ -47,13 +50,14 @@ class AuditReport:
         if not self.passed:
             return f"FAILED at line {self.first_bad_line}: {self.problem}"
         tail = "" if self.has_summary else " (incomplete: the run ended without a summary line)"
-        return f"passed: {self.decisions} decisions and {self.events} events re-checked against the spec{tail}"
+        return (f"passed: {self.decisions} decisions and {self.events} events re-checked against the spec{tail}; "
+                f"head SHA-256 {self.head} (the last line's: compare it with the one printed when the run ended)")
 
     def to_json(self) -> dict:
         return {
             "path": self.path, "passed": self.passed, "lines": self.lines, "decisions": self.decisions,
             "events": self.events, "first_bad_line": self.first_bad_line, "problem": self.problem,
-            "has_summary": self.has_summary, "notes": self.notes,
+            "has_summary": self.has_summary, "head": self.head, "notes": self.notes,
         }
 
 
@@ -91,6 +95,7 @@ def audit(path: str | Path) -> AuditReport:
             report.problem = f"malformed line: {exc}"
             return report
         prev = line_hash(line)
+    report.head = prev
     return report
 
 

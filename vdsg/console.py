@@ -91,5 +91,6 @@ def format_summary(s: Mapping[str, Any]) -> str:
     if death:
         lines.append(f"death: {death.get('sentence', '')}")
     if s.get("record"):
-        lines.append(f"record: {s['record']}")
+        head = f" (head SHA-256 {s['record_head']})" if s.get("record_head") else ""
+        lines.append(f"record: {s['record']}{head}")
     return "\n".join(lines)

@@ -1,7 +1,9 @@
 """The record: append-only JSON lines — a header, one line per decision or event, a summary.
 
 Every line carries `prev`, the SHA-256 of the previous line's bytes (the header's is the hash of
-nothing), so an edit anywhere breaks the chain at the next line. Each line is flushed as it is
+nothing), so an edit anywhere breaks the chain at the next line. The last line has no next line:
+its hash, the record's head, is printed when the run ends and by `vdsg audit`, so an edit of the
+last line shows as a head that differs from the one printed. Each line is flushed as it is
 written. The buttons a decision executes are parsed back from the line just written (DOOM's
 G_WriteDemoTiccmd): what the record says ran is what ran, by construction.
 """
@@ -108,6 +110,12 @@ class RecordWriter:
         self._prev = line_hash(data)
         self.lines += 1
         return data
+
+    @property
+    def head(self) -> str:
+        """SHA-256 of the last line written (of nothing, before the first): what `vdsg audit` prints
+        for a record whose chain holds, so a copy of it kept elsewhere covers the last line too."""
+        return self._prev
 
     def close(self) -> None:
         if self._file is not None:

@@ -281,6 +281,9 @@ class Referee:
             summary["record"] = str(self.record.path)
             try:
                 self.record.write(summary)
+                # No line follows the summary to carry its hash: the head is said instead, so a
+                # copy kept elsewhere (the console, a bench's JSON) covers the last line too.
+                summary["record_head"] = self.record.head
             except RecordError as exc:
                 summary["error"] = str(exc)
         self.console.summary(summary)

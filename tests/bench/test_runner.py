@@ -88,3 +88,23 @@ def test_several_maps_give_one_episode_per_map_and_seed_each_named_apart(tmp_pat
     assert len({e.key for e in episodes}) == 4 and episodes[2].record_path == str(tmp_path / "3-seed-1.jsonl")
     one = episodes_for(RunConfig(engine="wolf"), [1], tmp_path, maps=["2"])
     assert one[0].map is None and one[0].config.map == "2" and one[0].key == "seed-1"
+
+
+def test_a_record_whose_last_line_changed_after_the_run_fails_the_bench_audit(tmp_path):
+    """The worker keeps the head its referee wrote; a summary line edited on disk no longer has it."""
+    from dataclasses import replace
+
+    from vdsg.bench.worker import audit_row
+
+    rows, _ = bench(tmp_path, players.play_fake, seeds=1, workers=1)
+    row = rows[1]
+    assert row.record_head is not None and row.audit_passed
+    path = Path(row.record)
+    raw = path.read_bytes().split(b"\n")[:-1]
+    last = json.loads(raw[-1])
+    last["outcome"] = "exit reached" if last["outcome"] != "exit reached" else "died"
+    raw[-1] = json.dumps(last, separators=(",", ":")).encode()
+    path.write_bytes(b"\n".join(raw) + b"\n")
+    again = audit_row(replace(row, audit_passed=None, audit=None), row.record)
+    assert not again.audit_passed
+    assert "the last line is not the one written" in again.audit

@@ -92,3 +92,28 @@ def test_an_existing_record_is_never_overwritten(tmp_path):
     with pytest.raises(RecordError, match="already exists"):
         RecordWriter(path)
     assert path.read_text() == "keep me\n"
+
+
+def test_the_last_line_is_covered_by_the_head_the_run_reports(tmp_path):
+    """No line follows the summary to carry its hash; the run reports the record's head instead, and
+    the audit gives the head of what is on disk, so an edit of the last line shows as a changed head."""
+    summary, path = fake_run(tmp_path, max_decisions=20)
+    raw = path.read_bytes().split(b"\n")[:-1]
+    assert summary["record_head"] == line_hash(raw[-1])
+    report = audit(path)
+    assert report.passed and report.head == summary["record_head"]
+    assert summary["record_head"] in report.sentence()
+    last = json.loads(raw[-1])
+    last["decisions"] += 1  # the summary line edited: the chain alone cannot see it
+    raw[-1] = json.dumps(last, separators=(",", ":")).encode()
+    path.write_bytes(b"\n".join(raw) + b"\n")
+    edited = audit(path)
+    assert edited.passed, "the chain holds: nothing follows the edited line"
+    assert edited.head != summary["record_head"], "but its head is not the one the run reported"
+
+
+def test_the_console_prints_the_head_beside_the_record(tmp_path):
+    from vdsg.console import format_summary
+
+    summary, path = fake_run(tmp_path, max_decisions=5)
+    assert f"record: {path} (head SHA-256 {summary['record_head']})" in format_summary(summary)

@@ -56,6 +56,7 @@ class Row:
     death: Death | None = None
     error: str | None = None
     record: str | None = None
+    record_head: str | None = None  # SHA-256 of the record's last line, as the referee wrote it
     audit_passed: bool | None = None  # None: there was no record to audit
     audit: str | None = None
     wall_s: float | None = None
@@ -104,6 +105,7 @@ def row_from_summary(seed: int, summary: Mapping[str, Any], **extra: Any) -> Row
         death=death_from_summary(summary),
         error=summary.get("error"),
         record=record,
+        record_head=summary.get("record_head"),
         **extra,
     )
 

@@ -129,6 +129,10 @@ def audit_row(row: Row, record_path: str) -> Row:
         report = audit(record_path)
     except VdsgError as exc:
         return replace(row, record=record_path, audit_passed=False, audit=str(exc))
+    if report.passed and row.record_head is not None and report.head != row.record_head:
+        return replace(row, record=record_path, audit_passed=False,
+                       audit=f"FAILED at line {report.lines}: the last line is not the one written "
+                             f"(its SHA-256 is {report.head}, the referee wrote {row.record_head})")
     return replace(row, record=record_path, audit_passed=report.passed, audit=report.sentence())
 
 
