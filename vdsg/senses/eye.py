@@ -102,7 +102,7 @@ class Eye:
         bins = self.quantiser.bins(working)
         mask = self.self_mask
         vertical = change_levels(bins)
-        codes = texture_codes(bins, vertical) if self.texture is not None else None
+        codes = self.codes(bins, vertical) if self.texture is not None else None
         labels = label_columns(
             bins,
             self.models.evidence(),
@@ -119,6 +119,10 @@ class Eye:
         look = Look(bins, codes, labels, perp, distance, cards, RangeProfile(self.bearings_deg, distance))
         self.last = look
         return look
+
+    def codes(self, bins: np.ndarray, vertical: np.ndarray) -> np.ndarray:
+        """The texture code of every working pixel (texture.py), given the vertical change levels."""
+        return texture_codes(bins, vertical)
 
     # --- learning and scoring ----------------------------------------------------------------
 

@@ -48,9 +48,10 @@ def texture_codes(bins: np.ndarray, vertical: np.ndarray | None = None) -> np.nd
 class TextureModel:
     """Counts of texture codes per class; per-pixel evidence (classes, R, C) for the labelling."""
 
-    def __init__(self, settings: ModelSettings = ModelSettings()) -> None:
+    def __init__(self, settings: ModelSettings = ModelSettings(), codes: int = CODES) -> None:
         self.settings = settings
-        self.counts = np.zeros((len(CLASSES), CODES))
+        self.codes = codes
+        self.counts = np.zeros((len(CLASSES), codes))
         self._evidence: np.ndarray | None = None
 
     def add(self, codes: np.ndarray, pixel_class: np.ndarray) -> None:
@@ -58,8 +59,8 @@ class TextureModel:
         taught = pixel_class != NOT_TAUGHT
         if not taught.any():
             return
-        keys = pixel_class[taught].astype(np.int64) * CODES + codes[taught]
-        self.counts += np.bincount(keys, minlength=len(CLASSES) * CODES).reshape(len(CLASSES), CODES)
+        keys = pixel_class[taught].astype(np.int64) * self.codes + codes[taught]
+        self.counts += np.bincount(keys, minlength=len(CLASSES) * self.codes).reshape(len(CLASSES), self.codes)
         totals = self.counts.sum(axis=1)
         for cls in np.flatnonzero(totals > self.settings.cap):
             while self.counts[cls].sum() > self.settings.cap:
@@ -67,12 +68,12 @@ class TextureModel:
         self._evidence = None
 
     def table(self) -> np.ndarray:
-        """(classes, CODES): log p(code | class) / evidence_temper; uniform for a class without a vote."""
+        """(classes, codes): log p(code | class) / evidence_temper; uniform for a class without a vote."""
         if self._evidence is None:
             s = self.settings
             totals = self.counts.sum(axis=1, keepdims=True)
-            table = (np.log(self.counts + s.alpha) - np.log(totals + s.alpha * CODES)) / s.evidence_temper
-            table[totals[:, 0] < s.min_samples] = -np.log(CODES) / s.evidence_temper
+            table = (np.log(self.counts + s.alpha) - np.log(totals + s.alpha * self.codes)) / s.evidence_temper
+            table[totals[:, 0] < s.min_samples] = -np.log(self.codes) / s.evidence_temper
             self._evidence = table
         return self._evidence
 
