@@ -1,9 +1,10 @@
 """The eye on a real ViZDoom run: a short scripted walk on E1M1 at 320×240, taught by the DOOM teacher.
 
-The floor: agreement ≥ 0.85 on seed 1 over 600 decisions (≈ 69 s of game time), every look scored
-before the eye learns from that frame. Measured when the floor was set: 0.900 on seed 1, and
-0.86–0.96 over seeds 1–6 at this length (the agreement of a short run depends on what the walk
-happens to see while the eye is still learning; benchmarks/senses_eye.py gives the 120 s figures).
+The floor: agreement ≥ 0.88 on seed 1 over 600 decisions (≈ 69 s of game time), every look scored
+before the eye learns from that frame. Measured when the floor was raised from 0.85 (with the veil
+and the texture cue): 0.914 on seed 1, and 0.88–0.97 over seeds 1–6 at this length (before them:
+0.896 on seed 1, 0.86–0.96). The agreement of a short run depends on what the walk happens to see
+while the eye is still learning; benchmarks/senses_eye.py gives the 120 s figures.
 The run is deterministic for a seed (ViZDoom's seeded episodes, the walker's seeded generator).
 """
 
@@ -12,7 +13,7 @@ import pytest
 from tests.senses.doom_walk import DOOM_UNITS, walk
 from vdsg.senses.classes import Seen
 
-AGREEMENT_FLOOR = 0.85
+AGREEMENT_FLOOR = 0.88
 
 
 @pytest.mark.engine
