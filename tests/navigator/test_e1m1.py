@@ -89,3 +89,20 @@ def test_live_heights_from_the_wad_change_nothing(e1m1_nav: Navigator):
     nav.update_heights([(98, -124.0, 128.0)])
     assert nav.grid.version == version
     assert np.isclose(nav.doom_grid.floors[98], -124.0)
+
+
+def test_a_door_opened_from_a_far_walk_over_line_is_not_planned_through(iwad):
+    """A walk-over door is assumed to open as the pilot walks up to it only when a line that opens
+    it lies within a use range of the door. E1M2's sector 318 opens from a line 1,762 units away:
+    planning through it had the pilot wait at it for the rest of the episode."""
+    from vdsg.navigator.doors import DOOM_USE_RANGE, analyse
+    from vdsg.navigator.wad import load_map
+
+    doors = analyse(load_map(iwad, "E1M2"), skill=3).doors
+    far, near = doors[318], doors[30]
+    assert far.opened_by == near.opened_by == "walk"
+    assert far.walk_trigger_distance > 1700 and not far.assumed_passable
+    assert near.walk_trigger_distance <= DOOM_USE_RANGE and near.assumed_passable
+    assert all(d.assumed_passable for d in doors.values() if d.opened_by == "use")
+    assert not any(d.assumed_passable for d in doors.values() if d.opened_by in ("switch", "shoot"))
+    assert all(d.walk_trigger_distance is None for d in doors.values() if d.opened_by != "walk")

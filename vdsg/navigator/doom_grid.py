@@ -24,7 +24,7 @@ from typing import Iterable
 
 import numpy as np
 
-from vdsg.navigator.doors import Features
+from vdsg.navigator.doors import DOOM_USE_RANGE, Features
 from vdsg.navigator.geometry import points_near_segments, scanline_crossings
 from vdsg.navigator.grid import BASE_COST, DIRECTIONS, KEY_BITS, Body, Grid
 from vdsg.navigator.wad import DoomMap
@@ -34,7 +34,6 @@ DOOM_CELL = 16.0
 DOOM_RADIUS = 16.0
 DOOM_CLIMB = 24.0
 DOOM_HEIGHT = 56.0
-DOOM_USE_RANGE = 64.0
 DOOM_UNITS_PER_METRE = 32.0
 # An item is taken when the player's box overlaps the item's (radius 20 for DOOM's pickups): a
 # centre within 24 per axis overlaps from anywhere in a 16-unit cell (24 + 8 < 16 + 20).

@@ -44,6 +44,7 @@ KEY_THINGS = {5: ("blue", "BlueCard"), 40: ("blue", "BlueSkull"), 6: ("yellow", 
               39: ("yellow", "YellowSkull"), 13: ("red", "RedCard"), 38: ("red", "RedSkull")}
 KEY_NAMES = {name.lower(): colour for colour, name in KEY_THINGS.values()}
 DOOR_OPEN_GAP = 4.0  # a vanilla door stops this far below the lowest neighbouring ceiling
+DOOM_USE_RANGE = 64.0  # USERANGE (p_local.h): how far a USE reaches, in map units
 USE_MARGIN = 6.0  # stand this much inside the use range, so a small drift does not lose the switch
 
 
@@ -57,11 +58,20 @@ class Door:
     use_lines: tuple[int, ...]  # linedefs whose USE opens it (its faces, or a remote switch)
     trigger_lines: tuple[int, ...]  # every line whose special acts on it
     open_ceiling: float
+    # For a door opened by walking over a line: how far the nearest such line lies from the door's
+    # own lines, in map units (None for other doors).
+    walk_trigger_distance: float | None = None
 
     @property
     def assumed_passable(self) -> bool:
-        """Planned through while closed: opened on arrival by USE or by walking up to it."""
-        return self.opened_by in ("use", "walk")
+        """Planned through while closed: opened on arrival by USE, or by walking up to it — when a
+        line that opens it lies on the approach, within a use range of the door. A door whose
+        walk-over line is elsewhere (E1M2's sector 318 opens from a line 1,762 units away) is closed
+        to the plan until it opens; the navigator re-reads the sectors' heights every decision."""
+        if self.opened_by == "use":
+            return True
+        return (self.opened_by == "walk" and self.walk_trigger_distance is not None
+                and self.walk_trigger_distance <= DOOM_USE_RANGE)
 
 
 @dataclass(frozen=True)
@@ -213,8 +223,26 @@ def _find_doors(doom_map, by_tag, neighbours, features: Features) -> None:
         around = [ceilings[n] for n in neighbours[sector]]
         open_ceiling = (min(around) - DOOR_OPEN_GAP) if around else ceilings[sector]
         use_lines = tuple(ln.index for ln, how, _ in entries if how in ("use", "switch"))
+        walking = [ln for ln, how, _ in entries if how == "walk"]
+        reach = min((_lines_apart(doom_map, ln, sector) for ln in walking), default=None)
         features.doors[sector] = Door(sector, keys[0] if keys else None, opened_by, use_lines,
-                                      tuple(ln.index for ln, _, _ in entries), open_ceiling)
+                                      tuple(ln.index for ln, _, _ in entries), open_ceiling, reach)
+
+
+def _lines_apart(doom_map: DoomMap, trigger: Linedef, sector: int) -> float:
+    """The least distance between a trigger line and any line of `sector` (ends against segments:
+    exact unless the two cross, which a trigger in front of a door does not)."""
+    seg = np.array([*trigger.v1, *trigger.v2], dtype=float)
+    best = math.inf
+    for line in doom_map.linedefs:
+        if sector not in (line.front, line.back):
+            continue
+        other = np.array([*line.v1, *line.v2], dtype=float)
+        ends = np.array([seg[:2], seg[2:], other[:2], other[2:]])
+        against = [other, other, seg, seg]
+        for (px, py), s in zip(ends, against):
+            best = min(best, float(point_segment_distance(np.array(px), np.array(py), s)))
+    return best
 
 
 def _find_lifts(doom_map, by_tag, neighbours, features: Features) -> None:
