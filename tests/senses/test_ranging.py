@@ -50,6 +50,17 @@ def test_k_is_the_median_of_h_times_distance_and_needs_enough_pairs():
     assert d[0] == 200.0 and np.isnan(d[1]) and np.isnan(d[2])
 
 
+def test_k_is_the_median_of_the_most_recent_window_of_pairs():
+    r = Ranger(RangingSettings(window=4, min_pairs=1))
+    r.add(Seen.WALL, np.ones(3), np.array([1.0, 2.0, 3.0]))
+    assert r.pairs(Seen.WALL) == 3 and r.k(Seen.WALL) == 2.0
+    r.add(Seen.WALL, np.ones(3), np.array([10.0, 20.0, 30.0]))  # 1 and 2 fall out of the window
+    assert r.pairs(Seen.WALL) == 4 and r.k(Seen.WALL) == 15.0  # median of 3, 10, 20, 30
+    r.add(Seen.WALL, np.ones(6), np.arange(100.0, 106.0))  # more than a window at once: its last four
+    assert r.k(Seen.WALL) == 103.5
+    assert r.pairs(Seen.DOOR) == 0 and r.k(Seen.DOOR) is None
+
+
 def test_the_eye_ranges_a_wall_at_a_distance_it_was_never_taught():
     eye = taught_eye()
     assert math.isclose(eye.ranger.k(Seen.WALL), K, rel_tol=0.05)
