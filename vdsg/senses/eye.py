@@ -5,9 +5,9 @@ engine that draws one (veil.py), quantise into 512 bins, label every column with
 that best explains its rows by colour and texture (labelling.py, texture.py), group equal
 columns into cards, range each labelled thing from its apparent height (ranging.py), and give a
 per-column range profile for the stuck escape. Learning: a teacher's Lesson adds pixels to the
-class histograms (colour and texture), column labels to the prior, and (h, d⊥) pairs to k̂. Scoring: every look can be
-compared with the lesson of the same frame *before* learning from it, so the agreement it reports
-is a prediction, never a recall.
+class histograms (colour and texture), column labels to the prior, and (h, d⊥) pairs to k̂.
+Scoring: every look can be compared with the lesson of the same frame *before* learning from it,
+so the agreement it reports is a prediction, never a recall.
 
 Engine-neutral: the field of view and the length unit come from Units; a teacher (teacher_doom.py
 on DOOM) is the only part that knows an engine.
