@@ -5,7 +5,8 @@ Variants switch off, inside each worker process only, one part of the actuator's
                 drift, the dodge stepping toward open ground;
   nolead        the aim at the enemy's bearing now;
   nobp          no back-pedal;
-  nolead_nobp_nododgewall   all three off (the dodge straight off the projectile's line).
+  nolead_nobp_nododgewall   all three off (the dodge straight off the projectile's line);
+  backpedal=M   everything on, backing off from an enemy within M metres instead of BACKPEDAL_WITHIN_M.
 The eye is off (it does not steer); the pipeline is deterministic per seed, so two variants on one
 seed differ only by the footwork.
 
@@ -33,6 +34,8 @@ def _switch_off(variant: str) -> None:
         actuator.BACKPEDAL_WITHIN_M = 0.0
     if "nododgewall" in variant:
         actuator.Actuator._dodge_heading = lambda self, f, away: away
+    if variant.startswith("backpedal="):
+        actuator.BACKPEDAL_WITHIN_M = float(variant.split("=", 1)[1])
 
 
 def _episode(job: tuple[str, int, int]) -> tuple[int, str, float | None]:
@@ -48,6 +51,15 @@ def _episode(job: tuple[str, int, int]) -> tuple[int, str, float | None]:
     return seed, str(summary.get("outcome")), summary.get("game_time_s")
 
 
+def _backpedal_variant(variant: str) -> bool:
+    if not variant.startswith("backpedal="):
+        return False
+    try:
+        return float(variant.split("=", 1)[1]) >= 0.0
+    except ValueError:
+        return False
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--variants", default=",".join(VARIANTS))
@@ -57,8 +69,8 @@ def main() -> None:
     args = parser.parse_args()
     first, last = args.seeds
     for variant in args.variants.split(","):
-        if variant not in VARIANTS:
-            parser.error(f"unknown variant `{variant}` (one of {', '.join(VARIANTS)})")
+        if variant not in VARIANTS and not _backpedal_variant(variant):
+            parser.error(f"unknown variant `{variant}` (one of {', '.join(VARIANTS)}, or backpedal=METRES)")
         # one process per episode: a variant's switches never leak into another's episodes
         with ProcessPoolExecutor(args.workers, max_tasks_per_child=1) as pool:
             rows = list(pool.map(_episode, [(variant, s, args.skill) for s in range(first, last + 1)]))
