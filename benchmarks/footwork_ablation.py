@@ -1,8 +1,9 @@
 """Ablation of the attack and dodge footwork on Freedoom E1M1: how many seeds each variant clears.
 
 Variants switch off, inside each worker process only, one part of the actuator's footwork:
-  base          everything on: back-pedal within BACKPEDAL_WITHIN_M, the aim led by the pilot's own
-                drift, the dodge stepping toward open ground;
+  base          everything on: back-pedal within BACKPEDAL_WITHIN_M (straight back, or toward open
+                ground when a wall is behind), the aim led by the pilot's own drift, the dodge
+                stepping toward open ground;
   nolead        the aim at the enemy's bearing now;
   nobp          no back-pedal;
   nolead_nobp_nododgewall   all three off (the dodge straight off the projectile's line);

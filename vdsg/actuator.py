@@ -181,7 +181,8 @@ class Actuator:
         return motion, target, f"with the {weapon}{how}", f"enemy {e.id}|{weapon}"
 
     def _footwork(self, f: Facts, e: Enemy, melee: bool, in_hand: Arm | None) -> tuple[Motion, str]:
-        """Close in with a melee weapon; back-pedal from an enemy at arm's length; else stand and aim.
+        """Close in with a melee weapon; back away from an enemy at arm's length (straight back, or
+        on the open side when a wall is behind); else stand and aim.
 
         Standing is measured: fighting while moving along the route (beyond 4 m) cleared E1M1 in
         fewer seeds (43/80) and Wolf map 1 in 2/10, so the pilot stands to shoot.
@@ -191,9 +192,14 @@ class Actuator:
             if e.distance > (in_hand.melee_range or 0) + e.radius:
                 return Motion(1.0), ""
             return Motion(), ""
-        behind = f.clearance[CLEARANCE_BEARINGS.index(180.0)] if f.clearance else 0.0
-        if e.distance < BACKPEDAL_WITHIN_M * m and behind >= 2 * self.units.player_radius:
-            return Motion(-1.0), ", backing off"
+        if e.distance < BACKPEDAL_WITHIN_M * m and f.clearance:
+            # Straight back where the ground is open; with a wall behind, back away on the open
+            # side, as the dodge chooses its step (cornered at arm's length is how imps kill).
+            heading = self._dodge_heading(f, 180.0)
+            room = f.clearance[CLEARANCE_BEARINGS.index(heading)] if heading in CLEARANCE_BEARINGS else 0.0
+            if room >= 2 * self.units.player_radius:
+                away = math.radians(heading)
+                return Motion(_full(math.cos(away)), _full(math.sin(away))), ", backing off"
         return Motion(), ""
 
     def _lead(self, f: Facts, e: Enemy) -> float:

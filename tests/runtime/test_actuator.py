@@ -59,12 +59,24 @@ def test_an_enemy_at_arms_length_is_backed_away_from_while_firing() -> None:
     assert "backing off" in out.detail
 
 
-def test_no_back_pedal_into_a_wall() -> None:
+def test_with_a_wall_behind_it_backs_off_on_the_open_side() -> None:
     walled = list(open_all())
-    walled[CLEARANCE_BEARINGS.index(180.0)] = 0.0
+    for bearing in (180.0, -135.0):  # straight back and back-right walled; back-left open
+        walled[CLEARANCE_BEARINGS.index(bearing)] = 0.0
     out = Actuator(DOOM_LIKE).act(Goal.ATTACK, facts(enemies=[enemy(1.5)], clearance=tuple(walled)),
                                   admission_for(Goal.ATTACK))
-    assert out.motion.forward == 0.0
+    assert (out.motion.forward, out.motion.strafe) == (-1.0, 1.0), "back and to the left"
+    assert "backing off" in out.detail
+
+
+def test_cornered_with_no_open_ground_away_it_stands_and_fights() -> None:
+    cornered = list(open_all())
+    for bearing in (90.0, 135.0, 180.0, -135.0, -90.0):
+        cornered[CLEARANCE_BEARINGS.index(bearing)] = 0.0
+    out = Actuator(DOOM_LIKE).act(Goal.ATTACK, facts(enemies=[enemy(1.5)], clearance=tuple(cornered)),
+                                  admission_for(Goal.ATTACK))
+    assert out.motion.forward == 0.0 and out.motion.strafe == 0.0
+    assert "backing off" not in out.detail
 
 
 def test_a_far_enemy_is_fought_standing() -> None:
