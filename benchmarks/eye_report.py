@@ -1,11 +1,12 @@
 """What the eye benchmarks (senses_eye.py on DOOM, senses_eye_wolf.py on Wolf) print alike: the
 machine, percentages, one line per class (columns, recall, precision, ε beside the law's ε, k̂), and
-the per-class ε medians over seeds."""
+the per-class ε medians over seeds; and the time of a look with the engine stopped."""
 
 from __future__ import annotations
 
 import math
 import subprocess
+import time
 
 import numpy as np
 
@@ -37,3 +38,13 @@ def eps_medians(rows: list[dict], indent: str) -> None:
         law = [r["eps"][c][1] for r in rows if r["eps"][c][1] is not None]
         print(f"{indent}{c.word:7s} ε median over seeds {pct(float(np.median(eps)) if eps else None)} "
               f"(law {pct(float(np.median(law)) if law else None)})")
+
+
+def looks_alone(eye, frames) -> list[float]:
+    """Milliseconds per look of `eye` on frames kept from its run, with the engine stopped."""
+    times = []
+    for frame in frames:
+        t = time.perf_counter()
+        eye.look(frame)
+        times.append(1e3 * (time.perf_counter() - t))
+    return times

@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import argparse
 import math
-import time
 import sys
 from pathlib import Path
 
@@ -24,17 +23,13 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from tests.senses.doom_walk import DOOM_UNITS, walk  # noqa: E402
-from benchmarks.eye_report import class_line, eps_medians, machine, pct  # noqa: E402
+from benchmarks.eye_report import class_line, eps_medians, looks_alone, machine, pct  # noqa: E402
 from vdsg.senses.classes import THINGS, Seen  # noqa: E402
 
 
 def report_seed(seed: int, decisions: int, resolution: str) -> dict:
     result, eye, _ = walk(seed, decisions, resolution=resolution, keep_every=10)
-    alone = []
-    for frame in result.frames:  # the same eye on frames of its run, with the engine stopped
-        t = time.perf_counter()
-        eye.look(frame)
-        alone.append(1e3 * (time.perf_counter() - t))
+    alone = looks_alone(eye, result.frames)
     s = eye.score
     confusion = s.confusion
     row = {"seed": seed, "agreement": s.agreement, "look_ms": result.look_ms, "alone_ms": alone, "confusion": confusion,

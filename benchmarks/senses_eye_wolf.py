@@ -18,14 +18,13 @@ from __future__ import annotations
 import argparse
 import math
 import sys
-import time
 from pathlib import Path
 
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from benchmarks.eye_report import class_line, eps_medians, machine, pct  # noqa: E402
+from benchmarks.eye_report import class_line, eps_medians, looks_alone, machine, pct  # noqa: E402
 from tests.senses.test_eye_wolf import walk  # noqa: E402
 from vdsg.engines.wolf.engine import UNITS  # noqa: E402
 from vdsg.senses.classes import THINGS, Seen  # noqa: E402
@@ -42,11 +41,7 @@ def k_rows(eye, cls: Seen) -> float | None:
 
 def report_seed(map_number: int, seed: int, decisions: int) -> dict:
     result, eye, _ = walk(map_number, seed, decisions, keep_every=10, measure_law=True)
-    alone = []
-    for frame in result.frames:  # the same eye on frames of its run, with the engine stopped
-        t = time.perf_counter()
-        eye.look(frame)
-        alone.append(1e3 * (time.perf_counter() - t))
+    alone = looks_alone(eye, result.frames)
     s = eye.score
     placed = result.sprite_placed
     k_wall = k_rows(eye, Seen.WALL)

@@ -195,9 +195,8 @@ class Actuator:
         if e.distance < BACKPEDAL_WITHIN_M * m and f.clearance:
             # Straight back where the ground is open; with a wall behind, back away on the open
             # side, as the dodge chooses its step (cornered at arm's length is how imps kill).
-            heading = self._dodge_heading(f, 180.0)
-            room = f.clearance[CLEARANCE_BEARINGS.index(heading)] if heading in CLEARANCE_BEARINGS else 0.0
-            if room >= 2 * self.units.player_radius:
+            heading = self._dodge_heading(f, 180.0)  # with a clearance, always one of its bearings
+            if f.clearance[CLEARANCE_BEARINGS.index(heading)] >= 2 * self.units.player_radius:
                 away = math.radians(heading)
                 return Motion(_full(math.cos(away)), _full(math.sin(away))), ", backing off"
         return Motion(), ""

@@ -22,17 +22,18 @@ from typing import Callable
 import numpy as np
 
 from vdsg.engines.base import Pose, Units
+from vdsg.engines.vizdoom import UNITS
 from vdsg.navigator.door_rays import DoorRays
 from vdsg.navigator.doors import analyse
 from vdsg.navigator.wad import load_map
 from vdsg.senses.classes import Seen
 from vdsg.senses.eye import Eye
 from vdsg.senses.odometer import Odometer
-from vdsg.senses.teacher_doom import DoomTeacher
+from vdsg.senses.teacher_doom import DoomTeacher, door_tolerance
 from vdsg.stuck import StuckGuard
 
 # DOOM through ViZDoom, as the adapter declares it (doom-facts §2.1: 32 units ≈ 1 m, radius 16).
-DOOM_UNITS = Units("map unit", 32.0, 35.0, 4, 16.0, 90.0, coasts=True, flashes=True)
+DOOM_UNITS = UNITS
 RUN_COMMAND = 50.0  # ViZDoom's forward delta for running (doom-facts §1.6)
 
 
@@ -148,7 +149,7 @@ def walk(
     eye.odometer = odometer
     teacher = DoomTeacher(units)
     doom_map = load_map(iwad_path(), map_name)
-    doors = DoorRays(doom_map, list(analyse(doom_map, skill=3).doors), units.player_radius + 8.0)
+    doors = DoorRays(doom_map, list(analyse(doom_map, skill=3).doors), door_tolerance(units))
     guard = StuckGuard(units, odometer)
     walker = Walker(units, np.random.default_rng(seed))
     result = WalkResult()

@@ -28,6 +28,19 @@ TICS_PER_DECISION = 4
 UNITS_PER_METRE = 32.0
 PLAYER_RADIUS = 16.0
 FOV_DEG = 90.0
+# What the adapter declares about DOOM's units (every engine-derived threshold starts here; the
+# eye's walks and benchmarks, which drive ViZDoom directly, take the same declaration).
+UNITS = Units(
+    length_unit="map unit",
+    units_per_metre=UNITS_PER_METRE,
+    tics_per_second=TICS_PER_SECOND,
+    tics_per_decision=TICS_PER_DECISION,
+    player_radius=PLAYER_RADIUS,
+    fov_deg=FOV_DEG,
+    full_health=100.0,
+    coasts=True,  # P_XYMovement keeps momentum, shed by friction each tic
+    flashes=True,  # the red (hurt) and gold (pickup) palettes tint the whole view
+)
 # episode_start_time below 8 silently drops the first inputs of every episode (doom-facts §0).
 EPISODE_START_TIC = 10
 
@@ -134,17 +147,7 @@ class VizDoomEngine:
             maps.update(wad_maps(wad))
         if self.map_name not in maps:
             raise WadError(f"map `{map_name}` is not in {', '.join(f'`{w}`' for w in (self.iwad, *self.pwads))}")
-        self.units = Units(
-            length_unit="map unit",
-            units_per_metre=UNITS_PER_METRE,
-            tics_per_second=TICS_PER_SECOND,
-            tics_per_decision=TICS_PER_DECISION,
-            player_radius=PLAYER_RADIUS,
-            fov_deg=FOV_DEG,
-            full_health=100.0,
-            coasts=True,  # P_XYMovement keeps momentum, shed by friction each tic
-            flashes=True,  # the red (hurt) and gold (pickup) palettes tint the whole view
-        )
+        self.units = UNITS
         self._game = self._start(visible)
         self._vd = __import__("vizdoom")
         self._variables = [getattr(self._vd.GameVariable, v) for v in VARIABLES]

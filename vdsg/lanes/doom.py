@@ -104,7 +104,9 @@ def doom_lane(cfg, engine) -> Lane:
     if cfg.eye:
         rays = None
         if nav is not None:
-            door_rays = DoorRays(nav.map, list(nav.features.doors), engine.units.player_radius + 8.0)
+            from vdsg.senses.teacher_doom import door_tolerance
+
+            door_rays = DoorRays(nav.map, list(nav.features.doors), door_tolerance(engine.units))
             rays = door_rays.along
         senses.append(EyeSense(engine.units, DoomTeacherAdapter(engine.units, rays), odometer=motion.odometer))
     return Lane(situation=situation, router=NavRouter(nav) if nav else None, escape=motion,

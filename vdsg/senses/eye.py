@@ -132,7 +132,7 @@ class Eye:
             self.models.add(cls, look.bins[lesson.pixel_class == cls])
         self.models.add_columns(lesson.column_label)
         self.edges.add(look.bins, lesson.pixel_class)
-        if self.texture is not None and look.codes is not None:
+        if look.codes is not None:  # codes exist exactly when the eye has a texture model
             self.texture.add(look.codes, lesson.pixel_class)
         heights = lesson.heights
         for cls in CLASSES:

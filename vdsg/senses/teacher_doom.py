@@ -49,6 +49,13 @@ CATEGORY_CLASS: dict[str, Seen] = {
 DoorAlong = Callable[[float, float], bool]
 
 
+def door_tolerance(units: Units) -> float:
+    """How near the distance the depth says a ray stopped at a door face must lie for the column to
+    be a door: a player radius plus about one step of the depth buffer (7.1 map units, doom_depth.py),
+    rounded up to 8. The lane's and the walks' door queries (navigator/door_rays.py) are built with it."""
+    return units.player_radius + 8.0
+
+
 def label_category(label: Any) -> str:
     """The object category of a ViZDoom Label (`object_category`) or of an adapter LabelInfo (`category`)."""
     return getattr(label, "object_category", None) or getattr(label, "category", "")
