@@ -6,8 +6,8 @@ benchmarks/senses_eye.py), its working images and lessons are kept, and every va
 fresh eye that looks, is scored, and learns over that same sequence — side by side, one process.
 
   old          no veil, no texture cue (the eye before both)
-  veil         the screen flash lifted (vdsg/senses/veil.py)
-  texture      the texture cue (vdsg/senses/texture.py)
+  veil         the screen flash lifted (vdsg/senses/eye/veil.py)
+  texture      the texture cue (vdsg/senses/eye/texture.py)
   both         the eye as shipped
   temper-8     the shipped eye with evidence tempered by 8 instead of 5 (more prior, fewer minorities)
   pairs        tried and not kept: colour pairs (a pixel's and the one below's, 4 levels per channel)
@@ -35,11 +35,11 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from benchmarks.eye_report import machine, pct  # noqa: E402
 from tests.senses.doom_walk import DOOM_UNITS, walk  # noqa: E402
-from vdsg.senses.classes import CLASSES, STRUCTURE, THINGS, ModelSettings, Seen  # noqa: E402
-from vdsg.senses.eye import Eye, EyeSettings, Look  # noqa: E402
-from vdsg.senses.labelling import NONE, label_columns, runs  # noqa: E402
-from vdsg.senses.quantiser import BINS, LEVELS, shrink  # noqa: E402
-from vdsg.senses.texture import TextureModel  # noqa: E402
+from vdsg.senses.eye.classes import CLASSES, STRUCTURE, THINGS, ModelSettings, Seen  # noqa: E402
+from vdsg.senses.eye.model import Eye, EyeSettings, Look  # noqa: E402
+from vdsg.senses.eye.labelling import NONE, label_columns, runs  # noqa: E402
+from vdsg.senses.eye.quantiser import BINS, LEVELS, shrink  # noqa: E402
+from vdsg.senses.eye.texture import TextureModel  # noqa: E402
 
 
 class RecordingEye(Eye):

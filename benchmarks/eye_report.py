@@ -10,7 +10,7 @@ import time
 
 import numpy as np
 
-from vdsg.senses.classes import THINGS, Seen
+from vdsg.senses.eye.classes import THINGS, Seen
 
 
 def machine() -> str:

@@ -120,7 +120,7 @@ class ReplayEngine:
     def __init__(self, cfg: RunConfig) -> None:
         self.engine = build_engine(cfg)
         self.game = TimedGame(self.engine._game)
-        self.engine._game = self.game  # the adapter keeps its DoomGame here (vdsg/engines/vizdoom.py)
+        self.engine._game = self.game  # the adapter keeps its DoomGame here (vdsg/doom/adapter.py)
         self.vizdoom_s: list[float] = []  # per replayed step: time inside ViZDoom's own calls
         self.tics = self.engine.units.tics_per_decision
         self.pending: list[tuple[int, int, Any, tuple[float, float]]] = []  # (seed, n, command, pose after)
@@ -277,7 +277,7 @@ def instrument_stages(stages: StageClock) -> Callable[[Any], None]:
     """Wrap the referee's stages, in this process only: the names vdsg/referee.py calls, and the
     methods of the parts one run is built from. vdsg/referee.py itself is not edited."""
     import vdsg.facts as facts_module
-    import vdsg.situation.doom as doom_situation
+    import vdsg.doom.situation as doom_situation
 
     for name, stage in (("atoms_from_facts", "atoms from facts"), ("admit", "spec admit"), ("checked", "actor"),
                         ("choose", "actor"), ("mask_command", "spec mask"), ("replay_command", "record read-back")):
@@ -382,7 +382,7 @@ def print_report(main: dict, stage_rows: list[dict], stage_total: dict, args, se
           f"   (the decisions' own commands, same seeds; {r['diverged_steps']} steps diverged)")
     vz, py = main["replayed_step_inside_vizdoom_ms"], main["replayed_step_adapter_python_ms"]
     print(f"     of which inside ViZDoom's calls median {vz['median']:.3f} ms (mean {vz['mean']:.3f}); the adapter's own "
-          f"Python (vdsg/engines/vizdoom.py building the Observation) median {py['median']:.3f} ms (mean {py['mean']:.3f})")
+          f"Python (vdsg/doom/adapter.py building the Observation) median {py['median']:.3f} ms (mean {py['mean']:.3f})")
     print(f"(b) full decision             median {b['median']:7.3f} ms   p95 {b['p95']:7.3f} ms   n={b['n']}")
     print(f"    engine step inside (b)    median {s['median']:7.3f} ms   p95 {s['p95']:7.3f} ms   n={s['n']}")
     print(f"(c) runtime cost = (b) − its own step, per decision:")

@@ -1,9 +1,9 @@
 """Measure the scale of ViZDoom's depth buffer, walls and sprites apart, at 320×240 and 640×480.
 
-The walk and the samples are those of `vdsg calibrate depth` (vdsg.senses.doom_calibration): walls
+The walk and the samples are those of `vdsg calibrate depth` (vdsg.doom.calibration): walls
 seen along clean rays (the nearest line is one-sided) against their perpendicular distance, and
 sprites against their known map positions. Several seeds are pooled per resolution; the figures
-printed here are the ones vdsg.senses.doom_depth.MEASURED holds.
+printed here are the ones vdsg.doom.depth.MEASURED holds.
 
 Run from the checkout:  .venv/bin/python benchmarks/senses_depth.py [--decisions 1200] [--seeds 1 2 3]
 """
@@ -18,10 +18,10 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from vdsg.commands.calibrate import collect  # noqa: E402
-from vdsg.engines.vizdoom import VizDoomEngine  # noqa: E402
-from vdsg.navigator.wad import load_map  # noqa: E402
-from vdsg.senses.doom_calibration import RayCaster  # noqa: E402
-from vdsg.senses.doom_depth import fit_depth, saturation  # noqa: E402
+from vdsg.doom.adapter import VizDoomEngine  # noqa: E402
+from vdsg.doom.wad import load_map  # noqa: E402
+from vdsg.doom.calibration import RayCaster  # noqa: E402
+from vdsg.doom.depth import fit_depth, saturation  # noqa: E402
 
 
 def machine() -> str:

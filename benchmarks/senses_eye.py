@@ -24,7 +24,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from tests.senses.doom_walk import DOOM_UNITS, walk  # noqa: E402
 from benchmarks.eye_report import class_line, eps_medians, looks_alone, machine, pct  # noqa: E402
-from vdsg.senses.classes import THINGS, Seen  # noqa: E402
+from vdsg.senses.eye.classes import THINGS, Seen  # noqa: E402
 
 
 def report_seed(seed: int, decisions: int, resolution: str) -> dict:

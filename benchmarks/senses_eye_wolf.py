@@ -26,10 +26,10 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from benchmarks.eye_report import class_line, eps_medians, looks_alone, machine, pct  # noqa: E402
 from tests.senses.test_eye_wolf import walk  # noqa: E402
-from vdsg.engines.wolf.engine import UNITS  # noqa: E402
-from vdsg.senses.classes import THINGS, Seen  # noqa: E402
-from vdsg.senses.quantiser import WORKING_ROWS  # noqa: E402
-from vdsg.senses.teacher_wolf import predicted_k_rows  # noqa: E402
+from vdsg.wolf.engine.engine import UNITS  # noqa: E402
+from vdsg.senses.eye.classes import THINGS, Seen  # noqa: E402
+from vdsg.senses.eye.quantiser import WORKING_ROWS  # noqa: E402
+from vdsg.wolf.teacher import predicted_k_rows  # noqa: E402
 
 PREDICTED_K = predicted_k_rows(218, 200)
 

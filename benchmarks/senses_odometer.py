@@ -22,7 +22,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from tests.senses.doom_walk import DOOM_UNITS, RUN_COMMAND, make_game, pose_of  # noqa: E402
 from vdsg.senses.odometer import Odometer, planar_displacement  # noqa: E402
-from vdsg.senses.teacher_doom import DoomTeacher  # noqa: E402
+from vdsg.doom.teacher import DoomTeacher  # noqa: E402
 
 CLEAR_M = 3.0
 TURN_DEG = 20.0  # per decision while pivoting

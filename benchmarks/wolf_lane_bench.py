@@ -5,7 +5,7 @@ Usage: .venv/bin/python benchmarks/wolf_lane_bench.py [--map N] [--seeds N] [--s
 
 Runs the same episodes `vdsg bench --engine wolf --map N --seeds N` runs (the same runner, worker
 processes and audit), then reads every record back and counts, per episode, the decisions spent at
-doors (vdsg.lanes.wolf.DOOR_DEFINITION: the decision's route sentence says the pilot is turning to,
+doors (vdsg.wolf.lane.DOOR_DEFINITION: the decision's route sentence says the pilot is turning to,
 opening, or waiting for a door its route's next step enters) and the USE presses made on doors.
 Prints a row per episode and the summary; the door share is the sum of door decisions over the sum
 of all decisions (and the median of the per-episode shares beside it).
@@ -21,7 +21,7 @@ import time
 from pathlib import Path
 
 from vdsg.bench.runner import episodes_for, run_bench
-from vdsg.lanes.wolf import door_tally_of_record
+from vdsg.wolf.lane import door_tally_of_record
 from vdsg.session import RunConfig
 
 

@@ -16,7 +16,7 @@ import statistics
 import time
 
 from vdsg.console import Console
-from vdsg.lanes.wolf import WolfLaneSituation, WolfRouter
+from vdsg.wolf.lane import WolfLaneSituation, WolfRouter
 from vdsg.referee import Referee
 from vdsg.session import RunConfig, build_run
 

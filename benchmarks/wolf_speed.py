@@ -16,10 +16,10 @@ import statistics
 import subprocess
 import time
 
-from vdsg.engines.wolf.controls import tic_inputs
-from vdsg.engines.wolf.engine import WolfEngine
-from vdsg.engines.wolf.render import render
-from vdsg.engines.wolf.tic import run_tic
+from vdsg.wolf.engine.controls import tic_inputs
+from vdsg.wolf.engine.engine import WolfEngine
+from vdsg.wolf.engine.render import render
+from vdsg.wolf.engine.tic import run_tic
 from vdsg.spec import Button, ButtonVector, concrete_atoms, mask_command
 
 PATTERN = (

@@ -22,10 +22,10 @@ from vdsg.actors.rules import RuleActor
 from vdsg.actuator import Actuator
 from vdsg.console import Console
 from vdsg.engines.fake import FAKE_UNITS, FakeEngine, Thing
-from vdsg.orders_desk import Desk
+from vdsg.intake.desk import Desk
 from vdsg.referee import Referee
 from vdsg.session import RunConfig, build_run
-from vdsg.situation.fake import FakeSituation
+from vdsg.engines.fake_situation import FakeSituation
 
 STANDING = "hold fire"
 CANCEL = "cancel hold fire"

@@ -26,10 +26,10 @@ from vdsg.actuator import Actuator
 from vdsg.console import Console
 from vdsg.engines.fake import FAKE_UNITS, FakeEngine, Thing
 from vdsg.facts import Facts
-from vdsg.orders_desk import Desk
+from vdsg.intake.desk import Desk
 from vdsg.referee import Referee
 from vdsg.session import RunConfig, build_run
-from vdsg.situation.fake import FakeSituation
+from vdsg.engines.fake_situation import FakeSituation
 from vdsg.spec import GOALS, Goal
 
 ORDER = "hold fire"

@@ -26,11 +26,11 @@ from vdsg.actuator import Actuator
 from vdsg.audit import audit
 from vdsg.console import Console
 from vdsg.engines.fake import FAKE_UNITS, FakeEngine, Thing
-from vdsg.orders_desk import Desk
+from vdsg.intake.desk import Desk
 from vdsg.record import RecordWriter, default_path
 from vdsg.referee import Referee
 from vdsg.session import RunConfig, build_run
-from vdsg.situation.fake import FakeSituation
+from vdsg.engines.fake_situation import FakeSituation
 from vdsg.spec import Weapon
 
 ORDERS = ("only use the shotgun",)

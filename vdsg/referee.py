@@ -52,7 +52,7 @@ class IntakeEvent:
 
 
 class OrderDesk(Protocol):
-    """Standing orders as the referee sees them (vdsg/orders_desk.py wraps vdsg.intake)."""
+    """Standing orders as the referee sees them (vdsg/intake/desk.py wraps vdsg.intake)."""
 
     def standing(self) -> tuple[tuple[int, str, Order], ...]: ...
     def take(self, text: str) -> list[IntakeEvent]: ...

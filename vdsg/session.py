@@ -16,7 +16,7 @@ from vdsg.actuator import Actuator
 from vdsg.console import Console
 from vdsg.engines.base import Engine
 from vdsg.errors import EngineError
-from vdsg.orders_desk import Desk
+from vdsg.intake.desk import Desk
 from vdsg.record import RecordWriter
 from vdsg.referee import Referee
 
@@ -70,7 +70,7 @@ class Run:
 
 def build_engine(cfg: RunConfig) -> Engine:
     if cfg.engine == "doom":
-        from vdsg.engines.vizdoom import DEFAULT_MAP, DEFAULT_SKILL, VizDoomEngine
+        from vdsg.doom.adapter import DEFAULT_MAP, DEFAULT_SKILL, VizDoomEngine
 
         return VizDoomEngine(
             iwad=cfg.iwad, pwads=cfg.pwads, map_name=cfg.map or DEFAULT_MAP,
@@ -78,7 +78,7 @@ def build_engine(cfg: RunConfig) -> Engine:
             timeout_s=cfg.timeout_s, visible=cfg.visible,
         )
     if cfg.engine == "wolf":
-        from vdsg.lanes.wolf import build_wolf_engine
+        from vdsg.wolf.lane import build_wolf_engine
 
         return build_wolf_engine(cfg)
     raise EngineError(f"engine `{cfg.engine}` is not one of {', '.join(ENGINES)}")
@@ -100,11 +100,11 @@ def build_run(cfg: RunConfig, *, record_path: Path | None, console: Console, act
     engine = build_engine(cfg)
     try:
         if cfg.engine == "doom":
-            from vdsg.lanes.doom import doom_lane
+            from vdsg.doom.lane import doom_lane
 
             lane = doom_lane(cfg, engine)
         else:
-            from vdsg.lanes.wolf import wolf_lane
+            from vdsg.wolf.lane import wolf_lane
 
             lane = wolf_lane(cfg, engine)
         record = RecordWriter(record_path) if record_path is not None else None

@@ -33,7 +33,7 @@ import numpy as np
 
 from vdsg.engines.base import Pose, Units
 from vdsg.senses.odometer import Odometer, planar_displacement
-from vdsg.senses.ranging import RangeProfile
+from vdsg.senses.eye.ranging import RangeProfile
 
 SMOOTHING_COLUMNS = 5
 

@@ -16,10 +16,10 @@ from vdsg.actuator import Actuator, Steer
 from vdsg.console import Console
 from vdsg.engines.fake import FakeEngine, Thing
 from vdsg.errors import EngineError
-from vdsg.orders_desk import Desk
+from vdsg.intake.desk import Desk
 from vdsg.record import RecordWriter
 from vdsg.referee import Referee
-from vdsg.situation.fake import FakeSituation
+from vdsg.engines.fake_situation import FakeSituation
 
 EXIT_AT = (120.0, -60.0)
 ARENA = (Thing(1, "enemy", 100, 0, shoots=1.0), Thing(3, "health", -50, 30), Thing(4, "exit", *EXIT_AT))

@@ -16,13 +16,13 @@ def iwad() -> str:
 
 @pytest.fixture(scope="session")
 def e1m1(iwad):
-    from vdsg.navigator.wad import load_map
+    from vdsg.doom.wad import load_map
 
     return load_map(iwad, "E1M1")
 
 
 @pytest.fixture()
 def e1m1_nav(iwad):
-    from vdsg.navigator import Navigator
+    from vdsg.doom.navigator import Navigator
 
     return Navigator.from_wad(iwad, "E1M1", skill=3)

@@ -12,7 +12,7 @@ import math
 import os
 from dataclasses import dataclass, field
 
-from vdsg.navigator import Navigator
+from vdsg.doom.navigator import Navigator
 
 TICS = 4
 MAX_TURN_PER_TIC = 30.0

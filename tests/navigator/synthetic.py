@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from vdsg.navigator.wad import LINE_IMPASSABLE, LINE_TWO_SIDED, DoomMap, Linedef, Sector, Thing
+from vdsg.doom.wad import LINE_IMPASSABLE, LINE_TWO_SIDED, DoomMap, Linedef, Sector, Thing
 
 ALL_SKILLS = 0x0007
 

@@ -8,8 +8,8 @@ import math
 import numpy as np
 
 from vdsg.engines.base import Pose
-from vdsg.navigator.door_rays import DoorRays
-from vdsg.navigator.doors import analyse
+from vdsg.doom.door_rays import DoorRays
+from vdsg.doom.doors import analyse
 
 
 def test_many_rays_at_once_agree_with_one_at_a_time(e1m1) -> None:

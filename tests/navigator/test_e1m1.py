@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 
-from vdsg.navigator import Navigator
+from vdsg.doom.navigator import Navigator
 
 
 def test_the_exit_switch_is_found_and_reachable_from_the_spawn(e1m1_nav: Navigator):
@@ -95,8 +95,8 @@ def test_a_door_opened_from_a_far_walk_over_line_is_not_planned_through(iwad):
     """A walk-over door is assumed to open as the pilot walks up to it only when a line that opens
     it lies within a use range of the door. E1M2's sector 318 opens from a line 1,762 units away:
     planning through it had the pilot wait at it for the rest of the episode."""
-    from vdsg.navigator.doors import DOOM_USE_RANGE, analyse
-    from vdsg.navigator.wad import load_map
+    from vdsg.doom.doors import DOOM_USE_RANGE, analyse
+    from vdsg.doom.wad import load_map
 
     doors = analyse(load_map(iwad, "E1M2"), skill=3).doors
     far, near = doors[318], doors[30]

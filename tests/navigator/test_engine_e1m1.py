@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import pytest
 
-from vdsg.navigator import Navigator
+from vdsg.doom.navigator import Navigator
 from tests.navigator.follower import embedded_iwad, follow, make_game
 
 DECISIONS = 300

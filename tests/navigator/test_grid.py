@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from vdsg.navigator.doom_grid import DoomGrid, doom_body
-from vdsg.navigator.doors import analyse
+from vdsg.doom.grid import DoomGrid, doom_body
+from vdsg.doom.doors import analyse
 from vdsg.navigator.grid import KEY_BITS, Cell
 from vdsg.navigator.wavefront import backward_field
 from tests.navigator.synthetic import Room, Special, build_map

@@ -6,7 +6,8 @@ import math
 
 import pytest
 
-from vdsg.navigator import Navigator, Pickup
+from vdsg.doom.navigator import Navigator
+from vdsg.navigator import Pickup
 from vdsg.navigator.grid import Cell
 from tests.navigator.synthetic import Room, Special, build_map
 
@@ -177,7 +178,7 @@ def test_at_the_exit_switch_it_faces_it_and_uses_it():
 
 
 def test_a_key_seen_vanishing_beside_the_pilot_is_taken():
-    from vdsg.navigator.doors import KeyWitness
+    from vdsg.doom.doors import KeyWitness
 
     witness = KeyWitness(beside=40.0)
     assert witness.observe([("blue", 100.0, 100.0)], 400.0, 400.0) == []

@@ -6,7 +6,7 @@ import omg
 import pytest
 
 from vdsg.errors import WadError
-from vdsg.navigator.wad import load_map, normalise_map_name
+from vdsg.doom.wad import load_map, normalise_map_name
 from tests.navigator.synthetic import Room, build_map
 
 
@@ -88,7 +88,7 @@ def test_a_later_pwad_overrides_the_map(tmp_path, iwad):
 
 def test_a_skill_out_of_range_is_refused(iwad):
     from vdsg.errors import EngineError
-    from vdsg.navigator import Navigator
+    from vdsg.doom.navigator import Navigator
 
     with pytest.raises(EngineError, match="skill `7` is not between 1 and 5"):
         Navigator.from_wad(iwad, "E1M1", skill=7)

@@ -9,10 +9,10 @@ from vdsg.actors.rules import RuleActor
 from vdsg.actuator import Actuator
 from vdsg.console import Console
 from vdsg.engines.fake import FakeEngine, Thing
-from vdsg.orders_desk import Desk
+from vdsg.intake.desk import Desk
 from vdsg.record import RecordWriter
 from vdsg.referee import Referee
-from vdsg.situation.fake import FakeSituation
+from vdsg.engines.fake_situation import FakeSituation
 from vdsg.spec import Weapon
 
 ARENA = (

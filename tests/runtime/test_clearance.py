@@ -12,8 +12,8 @@ import pytest
 from tests.navigator.synthetic import Room, build_map
 from vdsg.engines.base import Pose
 from vdsg.facts import CLEARANCE_BEARINGS
-from vdsg.lanes.doom import GridGround
-from vdsg.navigator import Navigator
+from vdsg.doom.lane import GridGround
+from vdsg.doom.navigator import Navigator
 from vdsg.navigator.grid import key_mask
 
 

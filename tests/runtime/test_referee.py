@@ -113,10 +113,10 @@ def test_an_engine_that_fails_mid_run_leaves_a_summary_counting_every_recorded_d
     from vdsg.actors.rules import RuleActor
     from vdsg.actuator import Actuator
     from vdsg.console import Console
-    from vdsg.orders_desk import Desk
+    from vdsg.intake.desk import Desk
     from vdsg.record import RecordWriter
     from vdsg.referee import Referee
-    from vdsg.situation.fake import FakeSituation
+    from vdsg.engines.fake_situation import FakeSituation
 
     engine = Failing(things=ARENA, timeout_tics=800)
     path = tmp_path / "record.jsonl"

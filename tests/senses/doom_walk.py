@@ -6,7 +6,7 @@ escape whenever the stuck rule fires. Each decision the DOOM teacher makes a les
 state; the eye looks *first* and is scored against that lesson, then learns from it.
 
 Doors for the teacher come from the map's own linedefs, as the runtime finds them: the navigator's
-door sectors (vdsg.navigator.doors.analyse) and its ray query (vdsg.navigator.door_rays.DoorRays),
+door sectors (vdsg.doom.doors.analyse) and its ray query (vdsg.doom.door_rays.DoorRays),
 which answers the teacher's `door_along(bearing, distance)`: does a door face lie where the column's
 ray stopped (within a player radius plus the depth buffer's resolution)?
 """
@@ -22,14 +22,14 @@ from typing import Callable
 import numpy as np
 
 from vdsg.engines.base import Pose, Units
-from vdsg.engines.vizdoom import UNITS
-from vdsg.navigator.door_rays import DoorRays
-from vdsg.navigator.doors import analyse
-from vdsg.navigator.wad import load_map
-from vdsg.senses.classes import Seen
-from vdsg.senses.eye import Eye
+from vdsg.doom.adapter import UNITS
+from vdsg.doom.door_rays import DoorRays
+from vdsg.doom.doors import analyse
+from vdsg.doom.wad import load_map
+from vdsg.senses.eye.classes import Seen
+from vdsg.senses.eye.model import Eye
 from vdsg.senses.odometer import Odometer
-from vdsg.senses.teacher_doom import DoomTeacher, door_tolerance
+from vdsg.doom.teacher import DoomTeacher, door_tolerance
 from vdsg.stuck import StuckGuard
 
 # DOOM through ViZDoom, as the adapter declares it (doom-facts §2.1: 32 units ≈ 1 m, radius 16).

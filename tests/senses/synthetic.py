@@ -9,11 +9,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from vdsg.senses.classes import SPRITES, Seen
-from vdsg.senses.labelling import NONE
-from vdsg.senses.lesson import NOT_TAUGHT, Lesson
-from vdsg.senses.quantiser import WORKING_COLUMNS, WORKING_ROWS
-from vdsg.senses.ranging import RangeProfile, column_bearings_deg
+from vdsg.senses.eye.classes import SPRITES, Seen
+from vdsg.senses.eye.labelling import NONE
+from vdsg.senses.eye.lesson import NOT_TAUGHT, Lesson
+from vdsg.senses.eye.quantiser import WORKING_COLUMNS, WORKING_ROWS
+from vdsg.senses.eye.ranging import RangeProfile, column_bearings_deg
 
 COLOURS = {
     Seen.CEILING: [(40, 40, 160), (30, 30, 120)],

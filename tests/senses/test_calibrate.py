@@ -10,9 +10,9 @@ import pytest
 from vdsg.cli import main
 from vdsg.commands.calibrate import _png, scatter_png
 from vdsg.engines.base import Pose
-from vdsg.navigator.wad import DoomMap, Linedef
-from vdsg.senses.doom_calibration import RayCaster, wall_pairs
-from vdsg.senses.doom_depth import fit_depth
+from vdsg.doom.wad import DoomMap, Linedef
+from vdsg.doom.calibration import RayCaster, wall_pairs
+from vdsg.doom.depth import fit_depth
 
 
 def box_with_a_step() -> DoomMap:

@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from vdsg.senses.classes import BINS, ClassModels, ModelSettings, Seen
+from vdsg.senses.eye.classes import BINS, ClassModels, ModelSettings, Seen
 
 
 def test_laplace_smoothing_with_alpha_one():

@@ -21,14 +21,14 @@ from dataclasses import dataclass, field
 import numpy as np
 import pytest
 
-from tests.engines.wolf.pilot import STEPS, Pilot
+from tests.wolf.engine.pilot import STEPS, Pilot
 from vdsg.engines.base import Outcome
-from vdsg.engines.wolf import WolfEngine
-from vdsg.engines.wolf.detail import WolfDetail
-from vdsg.senses.classes import Seen
-from vdsg.senses.eye import Eye
-from vdsg.senses.quantiser import WORKING_ROWS, sample_indices
-from vdsg.senses.teacher_wolf import WolfTeacher, pack, predicted_k_rows, sprite_class
+from vdsg.wolf.engine import WolfEngine
+from vdsg.wolf.engine.detail import WolfDetail
+from vdsg.senses.eye.classes import Seen
+from vdsg.senses.eye.model import Eye
+from vdsg.senses.eye.quantiser import WORKING_ROWS, sample_indices
+from vdsg.wolf.teacher import WolfTeacher, pack, predicted_k_rows, sprite_class
 
 AGREEMENT_FLOOR = 0.95
 K_TOLERANCE = 0.05

@@ -4,10 +4,10 @@ import numpy as np
 
 from tests.senses import synthetic as syn
 from vdsg.engines.base import Units
-from vdsg.senses.classes import ClassModels, ModelSettings, Seen
-from vdsg.senses.eye import Eye
-from vdsg.senses.labelling import NONE, label_columns, thing_heights
-from vdsg.senses.quantiser import Quantiser, shrink
+from vdsg.senses.eye.classes import ClassModels, ModelSettings, Seen
+from vdsg.senses.eye.model import Eye
+from vdsg.senses.eye.labelling import NONE, label_columns, thing_heights
+from vdsg.senses.eye.quantiser import Quantiser, shrink
 
 UNITS = Units("map unit", 32.0, 35.0, 4, 16.0, 90.0)
 

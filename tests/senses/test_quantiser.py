@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from vdsg.senses.quantiser import BINS, LEVELS, FrameError, Quantiser, colour_name, shrink
+from vdsg.senses.eye.quantiser import BINS, LEVELS, FrameError, Quantiser, colour_name, shrink
 
 
 def test_512_bins_eight_levels_per_channel():

@@ -6,12 +6,12 @@ import numpy as np
 
 from tests.senses import synthetic as syn
 from vdsg.engines.base import Pose, Units
-from vdsg.senses.classes import ModelSettings, Seen
-from vdsg.senses.eye import Eye, EyeSettings
+from vdsg.senses.eye.classes import ModelSettings, Seen
+from vdsg.senses.eye.model import Eye, EyeSettings
 from vdsg.senses.odometer import Odometer
-from vdsg.senses.quantiser import WORKING_ROWS
-from vdsg.senses.scoring import EyeScore
-from vdsg.senses.ranging import Ranger, RangeProfile, RangingSettings, bearing_at_deg, column_bearings_deg
+from vdsg.senses.eye.quantiser import WORKING_ROWS
+from vdsg.senses.eye.scoring import EyeScore
+from vdsg.senses.eye.ranging import Ranger, RangeProfile, RangingSettings, bearing_at_deg, column_bearings_deg
 
 UNITS = Units("map unit", 32.0, 35.0, 4, 16.0, 90.0)
 K = 96.0  # h·d⊥ of the synthetic walls: a wall at d⊥ = 96 fills the view's height

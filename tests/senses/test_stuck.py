@@ -8,7 +8,7 @@ import pytest
 
 from vdsg.engines.base import Pose, Units
 from vdsg.senses.odometer import Odometer
-from vdsg.senses.ranging import RangeProfile, column_bearings_deg
+from vdsg.senses.eye.ranging import RangeProfile, column_bearings_deg
 from vdsg.stuck import (
     Escape,
     StuckEvent,

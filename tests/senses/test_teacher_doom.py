@@ -6,11 +6,11 @@ import numpy as np
 import pytest
 
 from vdsg.engines.base import Pose, Units
-from vdsg.senses.classes import Seen
-from vdsg.senses.doom_depth import DepthScale, SurfaceScales, fit_depth, saturation, scales_for, sprite_pairs
-from vdsg.senses.labelling import NONE
-from vdsg.senses.lesson import NOT_TAUGHT
-from vdsg.senses.teacher_doom import DoomTeacher
+from vdsg.senses.eye.classes import Seen
+from vdsg.doom.depth import DepthScale, SurfaceScales, fit_depth, saturation, scales_for, sprite_pairs
+from vdsg.senses.eye.labelling import NONE
+from vdsg.senses.eye.lesson import NOT_TAUGHT
+from vdsg.doom.teacher import DoomTeacher
 
 UNITS = Units("map unit", 32.0, 35.0, 4, 16.0, 90.0)
 SCALE = DepthScale(slope=0.1, intercept=0.0, height=240)  # depth 20 ⇔ 200 map units

@@ -1,6 +1,6 @@
 """The Wolfenstein teacher on tiny maps rendered by the bundled engine: walls, doors, sprites, flats.
 
-Each scene is a one-room map (tests/engines/wolf/helpers.box_map) with the eye placed exactly,
+Each scene is a one-room map (tests/wolf/engine/helpers.box_map) with the eye placed exactly,
 facing east, rendered by the engine's own renderer; the lesson is checked against the geometry
 (distances from the map) and against the frame itself (which working pixels show what).
 """
@@ -10,21 +10,21 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from tests.engines.wolf.helpers import box_map
+from tests.wolf.engine.helpers import box_map
 from vdsg.engines.base import Observation, Pose
-from vdsg.engines.wolf.artwork import CLASS_COLOURS
-from vdsg.engines.wolf.constants import FOCALLENGTH, GUARD, TILEGLOBAL
-from vdsg.engines.wolf.detail import build_detail, build_grid
-from vdsg.engines.wolf.engine import UNITS
-from vdsg.engines.wolf.level import setup_level
-from vdsg.engines.wolf.palette import DEFAULT_CEILING_COLOUR, FLOOR_COLOUR, vga_palette
-from vdsg.engines.wolf.render import render
-from vdsg.engines.wolf.textures import Textures
-from vdsg.senses.classes import Seen
-from vdsg.senses.labelling import NONE
-from vdsg.senses.lesson import NOT_TAUGHT
-from vdsg.senses.quantiser import WORKING_COLUMNS, WORKING_ROWS, FrameError, sample_indices, shrink
-from vdsg.senses.teacher_wolf import (
+from vdsg.wolf.engine.artwork import CLASS_COLOURS
+from vdsg.wolf.engine.constants import FOCALLENGTH, GUARD, TILEGLOBAL
+from vdsg.wolf.engine.detail import build_detail, build_grid
+from vdsg.wolf.engine.engine import UNITS
+from vdsg.wolf.engine.level import setup_level
+from vdsg.wolf.engine.palette import DEFAULT_CEILING_COLOUR, FLOOR_COLOUR, vga_palette
+from vdsg.wolf.engine.render import render
+from vdsg.wolf.engine.textures import Textures
+from vdsg.senses.eye.classes import Seen
+from vdsg.senses.eye.labelling import NONE
+from vdsg.senses.eye.lesson import NOT_TAUGHT
+from vdsg.senses.eye.quantiser import WORKING_COLUMNS, WORKING_ROWS, FrameError, sample_indices, shrink
+from vdsg.wolf.teacher import (
     WolfTeacher, half_heights_px, pack, predicted_k_rows, sprite_class, sprite_rows,
 )
 

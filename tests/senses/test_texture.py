@@ -2,11 +2,11 @@
 
 import numpy as np
 
-from vdsg.senses.classes import ClassModels, ModelSettings, Seen
-from vdsg.senses.labelling import label_columns
-from vdsg.senses.lesson import NOT_TAUGHT
-from vdsg.senses.quantiser import Quantiser
-from vdsg.senses.texture import CODES, TextureModel, texture_codes
+from vdsg.senses.eye.classes import ClassModels, ModelSettings, Seen
+from vdsg.senses.eye.labelling import label_columns
+from vdsg.senses.eye.lesson import NOT_TAUGHT
+from vdsg.senses.eye.quantiser import Quantiser
+from vdsg.senses.eye.texture import CODES, TextureModel, texture_codes
 
 Q = Quantiser()
 
@@ -40,7 +40,7 @@ def test_a_pixel_takes_the_larger_change_of_its_two_neighbours():
 
 
 def test_codes_reuse_the_vertical_levels_they_are_given():
-    from vdsg.senses.edges import change_levels
+    from vdsg.senses.eye.edges import change_levels
 
     rgb = np.random.default_rng(3).integers(0, 256, size=(40, 64, 3)).astype(np.uint8)
     bins = Q.bins(rgb)

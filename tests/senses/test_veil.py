@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from vdsg.senses.veil import Veil
+from vdsg.senses.eye.veil import Veil
 
 
 def scene(seed: int = 0) -> np.ndarray:
@@ -66,8 +66,8 @@ def test_the_eye_lifts_a_flash_only_on_an_engine_that_flashes():
 
     from tests.senses import synthetic as syn
     from tests.senses.test_labelling import UNITS, trained_models
-    from vdsg.senses.classes import Seen
-    from vdsg.senses.eye import Eye, EyeSettings
+    from vdsg.senses.eye.classes import Seen
+    from vdsg.senses.eye.model import Eye, EyeSettings
 
     scene = ([syn.column(Seen.WALL, 12, 28)] * 40 + [syn.column(Seen.DOOR, 9, 31)] * 24)
     plain = syn.render(scene)

@@ -6,7 +6,7 @@ import json
 
 import pytest
 
-from tests.engines.doom_helpers import build_witnessed, short_config, vdsg_cli
+from tests.doom.helpers import build_witnessed, short_config, vdsg_cli
 from vdsg.viewer import attach_rerun
 
 from .rrd import MAGIC, component, read_rrd

@@ -16,11 +16,11 @@ from vdsg.console import Console
 from vdsg.engines.base import Observation
 from vdsg.engines.fake import FakeEngine
 from vdsg.errors import RecordError
-from vdsg.orders_desk import Desk
+from vdsg.intake.desk import Desk
 from vdsg.record import RecordWriter
 from vdsg.referee import Referee
 from vdsg.session import Run, RunConfig
-from vdsg.situation.fake import FakeSituation
+from vdsg.engines.fake_situation import FakeSituation
 from vdsg.viewer import TRAIL_POINTS, RerunLog, Trail, attach_rerun
 
 from .rrd import MAGIC, component, read_rrd

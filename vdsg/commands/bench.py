@@ -23,7 +23,7 @@ from vdsg.commands.play import add_engine_arguments, config_from
 from vdsg.console import Console
 from vdsg.engines.base import Outcome
 from vdsg.errors import IntakeError, VdsgError
-from vdsg.orders_desk import Desk
+from vdsg.intake.desk import Desk
 from vdsg.session import RunConfig, build_run
 
 NAME = "bench"

@@ -1,8 +1,8 @@
 """`vdsg calibrate depth`: measure the scale of ViZDoom's depth buffer against the map and the sprites.
 
 A short scripted walk on the map collects walls seen along clean rays (the nearest line is one-sided)
-and visible sprites at their known positions (vdsg.senses.doom_calibration); each set is fitted as
-depth = slope·d⊥ + intercept (vdsg.senses.doom_depth.fit_depth). Prints both fits beside the
+and visible sprites at their known positions (vdsg.doom.calibration); each set is fitted as
+depth = slope·d⊥ + intercept (vdsg.doom.depth.fit_depth). Prints both fits beside the
 paper's figures and writes a PNG scatter with the fitted lines.
 """
 
@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-from vdsg.senses.doom_depth import DepthFit, fit_depth, saturation
+from vdsg.doom.depth import DepthFit, fit_depth, saturation
 
 NAME = "calibrate"
 HELP = "measure a sensor's scale on a real engine: `depth` fits ViZDoom's depth buffer to map distances"
@@ -45,9 +45,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from vdsg.engines.vizdoom import VizDoomEngine
-    from vdsg.navigator.wad import load_map
-    from vdsg.senses.doom_calibration import CalibrationError, RayCaster
+    from vdsg.doom.adapter import VizDoomEngine
+    from vdsg.doom.wad import load_map
+    from vdsg.doom.calibration import CalibrationError, RayCaster
 
     if args.decisions <= 0:
         raise CalibrationError(f"`{args.decisions}` decisions is no walk: give a positive number")
@@ -80,7 +80,7 @@ def run(args: argparse.Namespace) -> int:
 
 def collect(engine, caster, decisions: int, seed: int):
     """Walk the map and gather wall and sprite pairs (a new episode after each death or exit)."""
-    from vdsg.senses.doom_calibration import CalibrationWalk, Samples, detail_sprite_pairs, wall_pairs
+    from vdsg.doom.calibration import CalibrationWalk, Samples, detail_sprite_pairs, wall_pairs
     from vdsg.spec import BUTTONS, Button, ButtonVector, concrete_atoms, mask_command
 
     samples = Samples()

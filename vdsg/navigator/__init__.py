@@ -1,13 +1,10 @@
-"""The navigator: from the map's own geometry (WAD + live sector heights) to a route per decision.
+"""The navigator: the engine-neutral grid, routes, exploration and give-up memory.
 
-Public surface: `Navigator` (the facade the runtime calls), its `Plan`, the give-up memory's
-`Pickup`, the engine-neutral `Grid`/`Body`/`Cell`, and `load_map` for reading a DOOM map.
+Each engine's package builds its own map of a level on these parts (vdsg/doom/navigator.py,
+vdsg/wolf/navigator.py).
 """
 
 from vdsg.navigator.grid import Body, Cell, Grid
-from vdsg.navigator.navigator import ExitCheck, Navigator, Plan
 from vdsg.navigator.pickups import GiveUp, GiveUpMemory, Pickup
-from vdsg.navigator.wad import DoomMap, load_map
 
-__all__ = ["Body", "Cell", "DoomMap", "ExitCheck", "GiveUp", "GiveUpMemory", "Grid", "Navigator",
-           "Pickup", "Plan", "load_map"]
+__all__ = ["Body", "Cell", "GiveUp", "GiveUpMemory", "Grid", "Pickup"]

@@ -7,12 +7,12 @@ The stuck rule and its escape, which read both, live in vdsg.stuck.
 """
 
 from vdsg.senses.base import Reading, Sense
-from vdsg.senses.cards import Card
-from vdsg.senses.classes import Seen
-from vdsg.senses.eye import Eye, EyeSettings, Look
-from vdsg.senses.lesson import Lesson
+from vdsg.senses.eye.cards import Card
+from vdsg.senses.eye.classes import Seen
+from vdsg.senses.eye.model import Eye, EyeSettings, Look
+from vdsg.senses.eye.lesson import Lesson
 from vdsg.senses.odometer import Odometer, OdometerSettings
-from vdsg.senses.ranging import RangeProfile
+from vdsg.senses.eye.ranging import RangeProfile
 
 __all__ = ["Card", "Eye", "EyeSettings", "Lesson", "Look", "Odometer", "OdometerSettings", "RangeProfile",
            "Reading", "Seen", "Sense"]

@@ -1,0 +1,115 @@
+"""The DOOM lane: ViZDoom's observations, the WAD's own geometry, and the senses the runtime owns."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from vdsg.actuator import Steer
+from vdsg.engines.base import Observation, Pose
+from vdsg.facts import Facts, Pickup
+from vdsg.lane import Lane
+from vdsg.doom.teacher import DoomTeacherAdapter
+from vdsg.senses.eye.sense import EyeSense
+from vdsg.senses.motion import MotionSense
+from vdsg.doom.door_rays import DoorRays
+from vdsg.navigator import pickups as nav_pickups
+from vdsg.navigator.grid import key_mask
+from vdsg.doom.navigator import Navigator
+from vdsg.doom.situation import DoomSituation
+from vdsg.spec import Goal
+
+
+class NavRouter:
+    """The navigator as the actuator's Router: one plan per decision, for the goal in hand."""
+
+    def __init__(self, nav: Navigator) -> None:
+        self.nav = nav
+        self.last_plan = None
+
+    def steer(self, facts: Facts, goal: Goal, pickup: Pickup | None) -> Steer:
+        wanted = []
+        if pickup is not None:
+            wanted = [nav_pickups.Pickup(pickup.id, pickup.x, pickup.y, pickup.name)]
+        plan = self.nav.plan(facts.pose.x, facts.pose.y, facts.pose.angle_deg, wanted=wanted, now_tic=facts.tic)
+        self.last_plan = plan
+        reason = plan.reason if not plan.notes else f"{plan.reason} ({'; '.join(plan.notes)})"
+        return Steer(plan.waypoint, reason, plan.use_now, f"{plan.target_kind}:{plan.target_id}", plan.wait,
+                     pausing=plan.target_kind in ("door", "lift"))
+
+
+class DoomLaneSituation:
+    """The DOOM situation report, after telling the navigator what changed (heights, keys)."""
+
+    def __init__(self, report: DoomSituation, nav: Navigator | None) -> None:
+        self.inner = report
+        self.nav = nav
+        self._keys: frozenset[str] = frozenset()
+
+    def report(self, obs: Observation) -> Facts:
+        if self.nav is not None and obs.detail is not None and self.nav.wants_heights:
+            self.nav.update_heights(obs.detail.sector_heights)
+        facts = self.inner.report(obs)
+        if self.nav is not None:
+            for colour in facts.keys_held - self._keys:
+                self.nav.key_taken(colour)
+            self._keys = facts.keys_held
+        return facts
+
+
+class GridGround:
+    """Open ground around the pilot, from the navigator's grid (the situation report's Ground)."""
+
+    def __init__(self, nav: Navigator) -> None:
+        self.nav = nav
+
+    def rooms(self, pose: Pose, bearings_deg: tuple[float, ...], horizon: float) -> tuple[float, ...]:
+        """How far (up to `horizon`) the cells stay open along each bearing relative to the heading,
+        sampled every half cell (all bearings at once: one look at the grid's open cells)."""
+        grid = self.nav.grid
+        open_cells = grid.open_cells(key_mask(self.nav.keys_held))
+        step = grid.cell / 2
+        d = np.arange(1, int(horizon // step) + 1) * step  # (S,) distances along each ray
+        a = np.radians(pose.angle_deg + np.asarray(bearings_deg, dtype=float))[:, None]  # (B, 1)
+        ix = np.floor((pose.x + d * np.cos(a) - grid.origin[0]) / grid.cell).astype(np.int64)
+        iy = np.floor((pose.y + d * np.sin(a) - grid.origin[1]) / grid.cell).astype(np.int64)
+        inside = (ix >= 0) & (ix < grid.nx) & (iy >= 0) & (iy < grid.ny)
+        flat = np.where(inside, iy * grid.nx + ix, 0)
+        ok = inside & open_cells[flat]  # (B, S)
+        first_closed = np.where(ok.all(axis=1), d.size, np.argmin(ok, axis=1))
+        room = np.where(first_closed == d.size, horizon, first_closed * step)  # the last open sample
+        return tuple(float(r) for r in room)
+
+
+def navigator_header(nav: Navigator) -> dict:
+    check = nav.exit_check
+    return {
+        "grid_cells": [int(nav.grid.nx), int(nav.grid.ny)],
+        "cell": nav.grid.cell,
+        "exits": list(check.exits),
+        "keys_on_map": list(check.keys_on_map),
+        "exit_reachable_without_keys": check.reachable_without_keys,
+        "exit_reachable_with_map_keys": check.reachable_with_map_keys,
+    }
+
+
+def doom_lane(cfg, engine) -> Lane:
+    nav = None
+    if cfg.navigate:
+        nav = Navigator.from_wad(str(engine.iwad), engine.map_name, [str(p) for p in engine.pwads], engine.skill)
+    report = DoomSituation(engine.units, ground=GridGround(nav) if nav is not None else None)
+    if nav is not None:
+        report.set_reachability(lambda pickup_id: pickup_id not in nav.memory.given_up)
+    situation = DoomLaneSituation(report, nav)
+    header = {"navigator": None if nav is None else navigator_header(nav)}
+    motion = MotionSense(engine.units, nav)
+    senses: list = [motion]
+    if cfg.eye:
+        rays = None
+        if nav is not None:
+            from vdsg.doom.teacher import door_tolerance
+
+            door_rays = DoorRays(nav.map, list(nav.features.doors), door_tolerance(engine.units))
+            rays = door_rays.along
+        senses.append(EyeSense(engine.units, DoomTeacherAdapter(engine.units, rays), odometer=motion.odometer))
+    return Lane(situation=situation, router=NavRouter(nav) if nav else None, escape=motion,
+                senses=tuple(senses), header=header, extras={"navigator": nav})

@@ -1,0 +1,300 @@
+"""DOOM's situation report: F(s) from one ViZDoom observation — the only DOOM-specific decision stage.
+
+Names are ZDoom class names as ViZDoom reports them (doom-facts §3.3); sizes from the engine's own
+actor definitions (doom-facts §2.2). Enemies are "in view" when the labels buffer has pixels of
+them this frame, not merely when the object list knows of them.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Callable, Protocol
+
+import numpy as np
+
+from vdsg.engines.base import Observation, Pose, Units
+from vdsg.doom.adapter import DoomDetail, ObjectInfo
+from vdsg.facts import CLEARANCE_BEARINGS, Arm, Enemy, Facts, Pickup, PickupKind, Threat, relative_bearing, wrap_deg
+from vdsg.spec import SLOT_OF, Weapon
+
+MONSTER_RADIUS: dict[str, float] = {
+    "Zombieman": 20, "ShotgunGuy": 20, "ChaingunGuy": 20, "DoomImp": 20, "Demon": 30, "Spectre": 30,
+    "LostSoul": 16, "Cacodemon": 31, "PainElemental": 31, "BaronOfHell": 24, "HellKnight": 24,
+    "Revenant": 20, "Fatso": 48, "Arachnotron": 64, "Archvile": 20, "Cyberdemon": 40,
+    "SpiderMastermind": 128, "WolfensteinSS": 20, "CommanderKeen": 16,
+}
+MELEE_ONLY = frozenset({"Demon", "Spectre", "LostSoul"})
+
+WEAPON_PICKUPS: dict[str, Weapon] = {
+    "Shotgun": Weapon.SHOTGUN, "SuperShotgun": Weapon.SUPER_SHOTGUN, "Chaingun": Weapon.CHAINGUN,
+    "RocketLauncher": Weapon.ROCKET_LAUNCHER, "PlasmaRifle": Weapon.PLASMA_RIFLE, "BFG9000": Weapon.BFG,
+    "Chainsaw": Weapon.CHAINSAW, "Pistol": Weapon.PISTOL,
+}
+BULLETS = (Weapon.PISTOL, Weapon.CHAINGUN)
+SHELLS = (Weapon.SHOTGUN, Weapon.SUPER_SHOTGUN)
+ROCKETS = (Weapon.ROCKET_LAUNCHER,)
+CELLS = (Weapon.PLASMA_RIFLE, Weapon.BFG)
+AMMO_FEEDS: dict[str, tuple[Weapon, ...]] = {
+    "Clip": BULLETS, "ClipBox": BULLETS, "Shell": SHELLS, "ShellBox": SHELLS,
+    "RocketAmmo": ROCKETS, "RocketBox": ROCKETS, "Cell": CELLS, "CellPack": CELLS,
+    "Backpack": BULLETS + SHELLS + ROCKETS + CELLS,
+}
+KEY_COLOURS: dict[str, str] = {
+    "BlueCard": "blue", "BlueSkull": "blue", "RedCard": "red", "RedSkull": "red",
+    "YellowCard": "yellow", "YellowSkull": "yellow",
+}
+# What a pickup gives (DOOM's item definitions): health/armour points, or rounds at skills 2–4.
+PICKUP_AMOUNT: dict[str, float] = {
+    "HealthBonus": 1, "Stimpack": 10, "Medikit": 25, "Soulsphere": 100, "Megasphere": 200, "Berserk": 100,
+    "ArmorBonus": 1, "GreenArmor": 100, "BlueArmor": 200,
+    "Clip": 10, "ClipBox": 50, "Shell": 4, "ShellBox": 20, "RocketAmmo": 1, "RocketBox": 5, "Cell": 20,
+    "CellPack": 100, "Backpack": 10,
+}
+PICKUP_CATEGORIES: dict[str, PickupKind] = {
+    "Health": PickupKind.HEALTH, "Armor": PickupKind.ARMOUR, "Ammo": PickupKind.AMMO,
+    "Weapon": PickupKind.WEAPON, "Key": PickupKind.KEY, "Powerup": PickupKind.POWERUP,
+}
+# Projectiles that hurt; BulletPuff shares the category but is a spent bullet's smoke.
+HARMLESS_EXPLOSIVES = frozenset({"BulletPuff"})
+PROJECTILE_RADIUS = 8.0
+
+# Slot → the weapons it holds, in the order ViZDoom's WEAPONn count fills them for DOOM's IWADs.
+SLOT_WEAPONS: dict[int, tuple[Weapon, ...]] = {
+    1: (Weapon.FIST, Weapon.CHAINSAW), 2: (Weapon.PISTOL,), 3: (Weapon.SHOTGUN, Weapon.SUPER_SHOTGUN),
+    4: (Weapon.CHAINGUN,), 5: (Weapon.ROCKET_LAUNCHER,), 6: (Weapon.PLASMA_RIFLE,), 7: (Weapon.BFG,),
+}
+# Best first, for the actuator's "best permitted weapon". Rockets splash: keep them for range.
+WEAPON_RANK: tuple[Weapon, ...] = (
+    Weapon.SUPER_SHOTGUN, Weapon.PLASMA_RIFLE, Weapon.CHAINGUN, Weapon.SHOTGUN, Weapon.ROCKET_LAUNCHER,
+    Weapon.BFG, Weapon.PISTOL, Weapon.CHAINSAW, Weapon.FIST,
+)
+AMMO_VARIABLE: dict[Weapon, str] = {
+    Weapon.PISTOL: "AMMO2", Weapon.CHAINGUN: "AMMO2", Weapon.SHOTGUN: "AMMO3", Weapon.SUPER_SHOTGUN: "AMMO3",
+    Weapon.ROCKET_LAUNCHER: "AMMO5", Weapon.PLASMA_RIFLE: "AMMO6", Weapon.BFG: "AMMO6",
+}
+AMMO_CAPACITY: dict[str, int] = {"AMMO2": 200, "AMMO3": 50, "AMMO5": 50, "AMMO6": 300}
+ROCKET_SPLASH = 128.0  # a rocket's blast radius: closer than this it hurts the shooter
+MELEE_REACH = 64.0  # fist and chainsaw reach (MELEERANGE)
+
+# The depth buffer's scale along the view axis (doom-facts §5, re-measured by `vdsg calibrate depth`).
+DEPTH_UNITS_PER_STEP = 7.3
+RANGE_SECTORS = 64
+
+
+class Ground(Protocol):
+    """What the report asks of the navigator: how far the ground stays walkable along bearings
+    relative to the pilot's heading (up to a horizon)."""
+
+    def rooms(self, pose: Pose, bearings_deg: tuple[float, ...], horizon: float) -> tuple[float, ...]: ...
+
+
+@dataclass
+class DoomSituation:
+    """Builds Facts from successive DOOM observations (it keeps what one frame cannot say)."""
+
+    units: Units
+    ground: Ground | None = None
+    radar_range_m: float = 30.0
+    retreat_room_m: float = 1.5  # ground behind: this much open straight back
+    clearance_m: float = 3.0  # how far to look for open ground along CLEARANCE_BEARINGS
+    _last_damage_taken: float = 0.0
+    _keys_held: set[str] = field(default_factory=set)
+    _keys_seen: dict[int, tuple[str, float, float]] = field(default_factory=dict)
+    _reachable: Callable[[int], bool] | None = None
+
+    def set_reachability(self, reachable: Callable[[int], bool] | None) -> None:
+        """The navigator's answer to "is this pickup (by id) still within reach?" (None: assume so)."""
+        self._reachable = reachable
+
+    def report(self, obs: Observation) -> Facts:
+        detail: DoomDetail = obs.detail
+        v = detail.variables
+        pose = obs.pose
+        arms = _arms(v)
+        carried = {a.weapon for a in arms}
+        visible_ids = {l.object_id for l in detail.labels if l.category != "Self"}
+        columns = _label_columns(detail)
+        damage = v["DAMAGE_TAKEN"] - self._last_damage_taken
+        self._last_damage_taken = v["DAMAGE_TAKEN"]
+        enemies, pickups, threats = [], [], []
+        radar = self.units.units_per_metre * self.radar_range_m
+        for o in detail.objects:
+            distance = math.hypot(o.x - pose.x, o.y - pose.y)
+            if o.category == "Monster":
+                enemies.append(_enemy(o, pose, distance, o.id in visible_ids, columns.get(o.id)))
+            elif o.category in PICKUP_CATEGORIES and distance <= radar:
+                pickups.append(_pickup(o, pose, distance, o.id in visible_ids))
+            elif o.category == "Explosive" and o.name not in HARMLESS_EXPLOSIVES:
+                threat = _threat(o, pose, self.units.player_radius)
+                if threat is not None:
+                    threats.append(threat)
+        self._track_keys(pickups, pose)
+        enemies.sort(key=lambda e: e.distance)
+        pickups.sort(key=lambda p: p.distance)
+        in_hand = _in_hand(v, carried)
+        # One look at the ground along eight bearings gives both the clearance and the ground behind.
+        m = self.units.units_per_metre
+        clearance = None
+        if self.ground is not None:
+            clearance = self.ground.rooms(pose, CLEARANCE_BEARINGS, max(self.clearance_m, self.retreat_room_m) * m)
+        behind = clearance is not None and clearance[CLEARANCE_BEARINGS.index(180.0)] >= self.retreat_room_m * m
+        return Facts(
+            tic=obs.tic,
+            pose=pose,
+            health=obs.health,
+            armour=obs.armour,
+            in_hand=in_hand,
+            arms=tuple(arms),
+            weapon_ready=v["ATTACK_READY"] > 0,
+            enemies=tuple(enemies),
+            pickups=tuple(pickups),
+            threats=tuple(threats),
+            damage_taken=max(0.0, damage),
+            ground_behind=behind,
+            keys_held=frozenset(self._keys_held),
+            range_profile=range_profile(detail.depth),
+            counters=dict(obs.counters),
+            wanted_weapons=self._wanted_weapons(pickups, carried),
+            resupply_ids=self._resupply(pickups, v, carried),
+            clearance=clearance,
+        )
+
+    # --- what is worth fetching ----------------------------------------------------------------
+
+    def _reach(self, p: Pickup) -> bool:
+        return self._reachable is None or self._reachable(p.id)
+
+    def _wanted_weapons(self, pickups: list[Pickup], carried: set[Weapon]) -> tuple[int, ...]:
+        """Guns that shoot (slot three and up), not carried, within reach; nearest first."""
+        return tuple(
+            p.id
+            for p in pickups
+            if p.kind is PickupKind.WEAPON and p.weapon is not None and SLOT_OF[p.weapon] >= 3
+            and p.weapon not in carried and self._reach(p)
+        )
+
+    def _resupply(self, pickups: list[Pickup], v: dict[str, float], carried: set[Weapon]) -> tuple[int, ...]:
+        """Wanted guns first (nearest first), then ammunition for a carried gun whose pool is not full."""
+        out = []
+        for p in pickups:
+            if p.kind is not PickupKind.AMMO or not self._reach(p):
+                continue
+            pools = {AMMO_VARIABLE[w] for w in p.feeds if w in carried}
+            if any(v[pool] < AMMO_CAPACITY[pool] for pool in pools):
+                out.append(p.id)
+        return self._wanted_weapons(pickups, carried) + tuple(out)
+
+    def _track_keys(self, pickups: list[Pickup], pose: Pose) -> None:
+        """A key that was on the radar and vanished while the pilot stood on it is held."""
+        present = {p.id for p in pickups}
+        touch = self.units.player_radius * 4
+        for key_id, (colour, x, y) in list(self._keys_seen.items()):
+            if key_id not in present:
+                if math.hypot(x - pose.x, y - pose.y) <= touch:
+                    self._keys_held.add(colour)
+                del self._keys_seen[key_id]
+        for p in pickups:
+            if p.kind is PickupKind.KEY and p.key:
+                self._keys_seen[p.id] = (p.key, p.x, p.y)
+
+
+def _enemy(o: ObjectInfo, pose: Pose, distance: float, in_view: bool, columns: tuple[int, int] | None) -> Enemy:
+    to_pilot = math.degrees(math.atan2(pose.y - o.y, pose.x - o.x))
+    return Enemy(
+        id=o.id,
+        kind=o.name,
+        x=o.x,
+        y=o.y,
+        distance=distance,
+        bearing_deg=relative_bearing(pose, o.x, o.y),
+        in_view=in_view,
+        faces_pilot=abs(wrap_deg(o.angle - to_pilot)) <= 45.0,
+        radius=MONSTER_RADIUS.get(o.name, 20.0),
+        columns=columns,
+    )
+
+
+def _pickup(o: ObjectInfo, pose: Pose, distance: float, in_view: bool) -> Pickup:
+    return Pickup(
+        id=o.id,
+        kind=PICKUP_CATEGORIES[o.category],
+        name=o.name,
+        x=o.x,
+        y=o.y,
+        distance=distance,
+        bearing_deg=relative_bearing(pose, o.x, o.y),
+        in_view=in_view,
+        weapon=WEAPON_PICKUPS.get(o.name),
+        key=KEY_COLOURS.get(o.name),
+        feeds=AMMO_FEEDS.get(o.name, ()),
+        amount=PICKUP_AMOUNT.get(o.name, 0.0),
+    )
+
+
+def _threat(o: ObjectInfo, pose: Pose, player_radius: float) -> Threat | None:
+    """A projectile whose straight flight passes near the pilot, or None."""
+    rx, ry = pose.x - o.x, pose.y - o.y
+    speed2 = o.vx * o.vx + o.vy * o.vy
+    if speed2 <= 1e-6:
+        return None
+    t = (rx * o.vx + ry * o.vy) / speed2  # tics to the closest approach
+    if t <= 0:
+        return None
+    mx, my = rx - o.vx * t, ry - o.vy * t  # from the closest point of its flight to the pilot
+    miss = math.hypot(mx, my)
+    if miss > 2 * (player_radius + PROJECTILE_RADIUS):
+        return None
+    if miss < 1e-6:  # dead centre: either side of its line will do
+        mx, my = -o.vy, o.vx
+    away = wrap_deg(math.degrees(math.atan2(my, mx)) - pose.angle_deg)
+    return Threat(o.id, o.name, math.hypot(rx, ry), relative_bearing(pose, o.x, o.y), t, miss, away)
+
+
+def _arms(v: dict[str, float]) -> list[Arm]:
+    carried: list[Weapon] = []
+    for slot, weapons in SLOT_WEAPONS.items():
+        count = int(v[f"WEAPON{slot}"])
+        carried.extend(weapons[: max(0, count)])
+    arms = []
+    for w in carried:
+        ammo_var = AMMO_VARIABLE.get(w)
+        arms.append(
+            Arm(
+                weapon=w,
+                ammo=None if ammo_var is None else int(v[ammo_var]),
+                rank=WEAPON_RANK.index(w),
+                min_range=ROCKET_SPLASH if w is Weapon.ROCKET_LAUNCHER else 0.0,
+                melee_range=MELEE_REACH if w in (Weapon.FIST, Weapon.CHAINSAW) else None,
+                capacity=None if ammo_var is None else AMMO_CAPACITY[ammo_var],
+            )
+        )
+    return sorted(arms, key=lambda a: a.rank)
+
+
+def _in_hand(v: dict[str, float], carried: set[Weapon]) -> Weapon | None:
+    """The weapon up. ViZDoom reports only its slot.
+
+    SPEC: within a shared slot (fist and chainsaw, shotgun and super shotgun) ViZDoom cannot say
+    which one is up; this reports the later one when both are carried, since DOOM raises a weapon
+    when it is picked up. If the guess is wrong, an order naming one of the two is judged as
+    though the other were in hand.
+    """
+    slot = int(v["SELECTED_WEAPON"])
+    options = [w for w in SLOT_WEAPONS.get(slot, ()) if w in carried]
+    return options[-1] if options else None
+
+
+def _label_columns(detail: DoomDetail) -> dict[int, tuple[int, int]]:
+    return {l.object_id: (l.x, l.x + l.width) for l in detail.labels}
+
+
+def range_profile(depth: np.ndarray, sectors: int = RANGE_SECTORS) -> tuple[float, ...]:
+    """Distance to the nearest obstacle at eye level per view sector, from the depth buffer's middle rows.
+
+    Values at the buffer's saturation (⌊255·H/480⌋) mean "at least that far".
+    """
+    h, w = depth.shape
+    band = depth[h // 2 - 2 : h // 2 + 2].min(axis=0).astype(np.float32)
+    groups = band[: (w // sectors) * sectors].reshape(sectors, -1).min(axis=1)
+    return tuple(float(x) * DEPTH_UNITS_PER_STEP for x in groups)
