@@ -1,4 +1,4 @@
-"""The order grammar (DESIGN §2): `orders.lark`, shipped as package data of vdsg.grammar.
+"""The order grammar (docs/design.md §2): `orders.lark`, shipped as package data of vdsg.grammar.
 
 The grammar file is the one definition of the order vocabulary; the intake parser and the phrase
 fuzzers both read it through `grammar_text()`, never from a path in the checkout.

@@ -25,7 +25,7 @@ def parts(lg: Logic, scenario: Scenario) -> Parts:
     narrow = spec_module("narrow")
     domain = narrow.narrow(lg, a, scenario.orders)
     met = narrow.narrowed(lg, a, scenario.orders)
-    backup = without(lg, spec_module("applicable").applicable(lg, a), Goal.ATTACK)  # DESIGN's A(s) \ {ATTACK}
+    backup = without(lg, spec_module("applicable").applicable(lg, a), Goal.ATTACK)  # docs/design.md's A(s) \ {ATTACK}
     expected = tuple(lg.ite(is_empty(lg, met), backup[g], met[g]) for g in GOALS)
     chosen = spec_module("policy").select(lg, domain, scenario.scores)
     return {

@@ -1,4 +1,4 @@
-"""The contract of vdsg (DESIGN §1), written once over a logic interface; imports nothing from vdsg.
+"""The contract of vdsg (docs/design.md §1), written once over a logic interface; imports nothing from vdsg.
 
 Read in this order: logic, goals, weapons, buttons, atoms, applicable, orders, receipts, narrow,
 policy, mask, consistency.

@@ -1,4 +1,4 @@
-"""A(s): the goals whose object exists in this situation (DESIGN §1; Propositions 1–3)."""
+"""A(s): the goals whose object exists in this situation (docs/design.md §1; Propositions 1–3)."""
 
 from __future__ import annotations
 

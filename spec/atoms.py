@@ -1,4 +1,4 @@
-"""Atoms: the few facts the contract reasons over, abstracted from the situation report (DESIGN §1)."""
+"""Atoms: the few facts the contract reasons over, abstracted from the situation report (docs/design.md §1)."""
 
 from __future__ import annotations
 

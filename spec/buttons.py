@@ -1,4 +1,4 @@
-"""Buttons, the mask over them, and the groups orders speak of (DESIGN §1; Proposition 1).
+"""Buttons, the mask over them, and the groups orders speak of (docs/design.md §1; Proposition 1).
 
 "Movement" in an order means translation (forward, back, strafe). Turning is its own group and no
 order removes it, so an actor told to hold position can still aim.

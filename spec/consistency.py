@@ -1,4 +1,4 @@
-"""When a conjunction of orders can be met at all: the contradiction rule of order intake (DESIGN §2).
+"""When a conjunction of orders can be met at all: the contradiction rule of order intake (docs/design.md §2).
 
 A set of orders can be met in a situation when every one is in force, some admissible goal
 survives them all, every weapon named is the same weapon, and no order removes its select.

@@ -1,4 +1,4 @@
-"""Goals G and the fixed priority of the rule policy π_R (DESIGN §1; Propositions 1 and 2)."""
+"""Goals G and the fixed priority of the rule policy π_R (docs/design.md §1; Propositions 1 and 2)."""
 
 from __future__ import annotations
 

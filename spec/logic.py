@@ -1,4 +1,4 @@
-"""The logic interface the contract is written over: one spec, evaluated in two worlds (DESIGN §1).
+"""The logic interface the contract is written over: one spec, evaluated in two worlds (docs/design.md §1).
 
 `BOOL` evaluates on Python booleans and numbers inside the runtime; `Z3` builds solver terms inside
 proofs/. Spec code never branches on a value it was given (it could be symbolic): it calls `lg.ite`,

@@ -1,4 +1,4 @@
-"""Orders O = (Γ_O, β_O, w_O, pre_O): the clause algebra the grammar compiles to (DESIGN §1, §2).
+"""Orders O = (Γ_O, β_O, w_O, pre_O): the clause algebra the grammar compiles to (docs/design.md §1, §2).
 
 An order is a clause kind with its parameters. Its four components are functions of the atoms,
 defined here by cases on the kind with `lg.ite`, so an order whose kind and parameters are Z3

@@ -1,4 +1,4 @@
-"""Weapons by name, and the selection slot each one answers to (DESIGN §1; Proposition 1).
+"""Weapons by name, and the selection slot each one answers to (docs/design.md §1; Proposition 1).
 
 One enumeration serves both engines: DOOM's and Wolfenstein 3D's numbering of selection slots agree
 (1 melee, 2 pistol, 3 shotgun or machine gun, 4 chaingun, ...), so a weapon's slot is a contract

@@ -1,4 +1,4 @@
-"""α(goal, F, route, stuck): the buttons that carry out a goal — unmasked by design (DESIGN §3).
+"""α(goal, F, route, stuck): the buttons that carry out a goal — unmasked by design (docs/design.md §3).
 
 Each goal has one behaviour: ATTACK aims and fires the best permitted weapon; DODGE strafes off
 a projectile's line; RETREAT backs away facing the enemy; HEAL and RESUPPLY go to the pickup;

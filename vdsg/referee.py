@@ -264,7 +264,7 @@ class Referee:
             "outcome": outcome.value,
             "decisions": self._decisions,
             "game_time_s": round((obs.tic if obs else 0) / units.tics_per_second, 2),
-            # None, not 0, where the engine never said (DESIGN: no invented data at the edges).
+            # None, not 0, where the engine never said (docs/design.md: no invented data at the edges).
             "kills_map": counters.get("kills_map"),
             "kills_by_pilot": counters.get("kills_by_pilot"),  # only where the engine can tell
             "damage_dealt": counters.get("damage_dealt"),

@@ -1,4 +1,4 @@
-"""Phrases generated from orders.lark itself always parse and always narrow (DESIGN §2, Proposition 1)."""
+"""Phrases generated from orders.lark itself always parse and always narrow (docs/design.md §2, Proposition 1)."""
 
 from __future__ import annotations
 

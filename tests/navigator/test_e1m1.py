@@ -51,7 +51,7 @@ def test_the_route_from_the_spawn_goes_down_the_lift_and_through_three_doors(e1m
     cells = nav.router.path(route, start, 10_000)
     sectors = {int(s) for c in cells for s in nav.doom_grid.sectors_of(c)}  # touched by the body
     assert 98 in sectors  # the lift
-    assert {10, 34, 64} <= sectors  # the three doors on the way (doom-facts §4)
+    assert {10, 34, 64} <= sectors  # the three doors on the way (docs/doom.md §4)
     assert not sectors & {51, 71}  # the blue doors are optional
     assert 3000 < route.cost(start) * nav.grid.cell / 2 < 4500
 

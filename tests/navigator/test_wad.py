@@ -25,7 +25,7 @@ def test_thing_flags_decide_presence_by_skill(e1m1):
     monsters = {3004, 9, 3001, 3002, 58}
     counts = {skill: sum(t.type in monsters and t.present_at(skill) for t in e1m1.things)
               for skill in (1, 3, 5)}
-    assert counts == {1: 17, 3: 29, 5: 46}  # doom-facts §4, equal to ViZDoom's object counts
+    assert counts == {1: 17, 3: 29, 5: 46}  # docs/doom.md §4, equal to ViZDoom's object counts
 
 
 @pytest.mark.parametrize("name, expected", [("e1m1", "E1M1"), (" E2M3 ", "E2M3"), ("map07", "MAP07")])

@@ -32,9 +32,9 @@ from vdsg.senses.odometer import Odometer
 from vdsg.doom.teacher import DoomTeacher, door_tolerance
 from vdsg.stuck import StuckGuard
 
-# DOOM through ViZDoom, as the adapter declares it (doom-facts §2.1: 32 units ≈ 1 m, radius 16).
+# DOOM through ViZDoom, as the adapter declares it (docs/doom.md §2.1: 32 units ≈ 1 m, radius 16).
 DOOM_UNITS = UNITS
-RUN_COMMAND = 50.0  # ViZDoom's forward delta for running (doom-facts §1.6)
+RUN_COMMAND = 50.0  # ViZDoom's forward delta for running (docs/doom.md §1.6)
 
 
 def iwad_path() -> str:
@@ -44,7 +44,7 @@ def iwad_path() -> str:
 
 
 def make_game(seed: int, resolution: str = "320X240", map_name: str = "E1M1", skill: int = 3):
-    """A headless ViZDoom game with depth, labels and objects on (doom-facts §0)."""
+    """A headless ViZDoom game with depth, labels and objects on (docs/doom.md §0)."""
     import vizdoom as vd
 
     game = vd.DoomGame()

@@ -77,4 +77,4 @@ def test_calibrate_depth_on_e1m1(tmp_path, capsys):
     assert "walls: depth = 0.1" in out and "sprites: depth = 0.13" in out and "map units per step" in out
     assert png.read_bytes()[:4] == b"\x89PNG"
     slope = float(out.split("sprites: depth = ")[1].split("·")[0])
-    assert math.isclose(1 / slope, 7.35, rel_tol=0.03), "about 7.3 map units per step (doom-facts §5)"
+    assert math.isclose(1 / slope, 7.35, rel_tol=0.03), "about 7.3 map units per step (docs/doom.md §5)"

@@ -1,4 +1,4 @@
-"""The Actor protocol: anything that proposes goals sits above the same contract (DESIGN §3).
+"""The Actor protocol: anything that proposes goals sits above the same contract (docs/design.md §3).
 
 An actor proposes scores and reasons; it never executes. The referee hands the scores to
 spec.select over the narrowed domain, so Proposition 2 holds for every actor — a rule policy, a

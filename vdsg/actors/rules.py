@@ -1,4 +1,4 @@
-"""The rule policy actor: π_R over what the facts make pressing (DESIGN §1, "Rule policy").
+"""The rule policy actor: π_R over what the facts make pressing (docs/design.md §1, "Rule policy").
 
 Each goal is *wanted* or not by a plain rule over the facts; the proposal scores every goal by
 π_R's fixed priority, lifted above all unwanted goals when wanted. spec.select then executes the

@@ -1,4 +1,4 @@
-"""The ViZDoom adapter: DOOM through the `vizdoom` package, behind the Engine protocol (DESIGN §4).
+"""The ViZDoom adapter: DOOM through the `vizdoom` package, behind the Engine protocol (docs/design.md §4).
 
 The embedded default is Freedoom's `freedoom1.wad`, shipped inside the vizdoom package, map E1M1,
 skill 3. A user's own IWAD is taken with `iwad`, PWADs with `pwads`. Every configuration error is
@@ -41,7 +41,7 @@ UNITS = Units(
     coasts=True,  # P_XYMovement keeps momentum, shed by friction each tic
     flashes=True,  # the red (hurt) and gold (pickup) palettes tint the whole view
 )
-# episode_start_time below 8 silently drops the first inputs of every episode (doom-facts §0).
+# episode_start_time below 8 silently drops the first inputs of every episode (docs/doom.md §0).
 EPISODE_START_TIC = 10
 
 # Variables read every decision, in this order (vizdoom.GameVariable names).
@@ -288,7 +288,7 @@ class VizDoomEngine:
         values = {name: float(game.get_game_variable(v)) for name, v in zip(VARIABLES, self._variables)}
         tic = int(game.get_episode_time())
         if tic == 0 and tic_expected is not None:
-            # After an exit ViZDoom reports episode time 0 (doom-facts §1.7): keep our own count.
+            # After an exit ViZDoom reports episode time 0 (docs/doom.md §1.7): keep our own count.
             # SPEC: an exit mid-step is counted as if the step's tics all ran.
             tic = tic_expected
         self._tic = tic

@@ -1,6 +1,6 @@
 """DOOM's depth buffer as a range sensor: its linear scale, its saturation, and fitting that scale.
 
-ViZDoom's depth buffer is 8-bit with no documented unit (doom-facts §5). Along the view axis it is
+ViZDoom's depth buffer is 8-bit with no documented unit (docs/doom.md §5). Along the view axis it is
 close to linear in the perpendicular distance, depth ≈ slope·d⊥ + intercept, and it saturates at
 ⌊255·H/480⌋. `fit_depth` fits that line robustly from (d⊥, depth) pairs; `sprite_pairs` collects
 the pairs for the sprites in one state against their known positions (ViZDoom's objects list).
@@ -56,7 +56,7 @@ class DepthScale:
 
 @dataclass(frozen=True)
 class SurfaceScales:
-    """The buffer maps each kind of surface through its own line (doom-facts §5): walls and sprites."""
+    """The buffer maps each kind of surface through its own line (docs/doom.md §5): walls and sprites."""
 
     walls: DepthScale
     sprites: DepthScale

@@ -29,7 +29,7 @@ from vdsg.navigator.geometry import points_near_segments, scanline_crossings
 from vdsg.navigator.grid import BASE_COST, DIRECTIONS, KEY_BITS, Body, Grid
 from vdsg.doom.wad import DoomMap
 
-# DOOM's player (vizdoom.pk3 DoomPlayer and the vanilla movement code; doom-facts §2).
+# DOOM's player (vizdoom.pk3 DoomPlayer and the vanilla movement code; docs/doom.md §2).
 DOOM_CELL = 16.0
 DOOM_RADIUS = 16.0
 DOOM_CLIMB = 24.0

@@ -1,7 +1,7 @@
 """DOOM's situation report: F(s) from one ViZDoom observation — the only DOOM-specific decision stage.
 
-Names are ZDoom class names as ViZDoom reports them (doom-facts §3.3); sizes from the engine's own
-actor definitions (doom-facts §2.2). Enemies are "in view" when the labels buffer has pixels of
+Names are ZDoom class names as ViZDoom reports them (docs/doom.md §3.3); sizes from the engine's own
+actor definitions (docs/doom.md §2.2). Enemies are "in view" when the labels buffer has pixels of
 them this frame, not merely when the object list knows of them.
 """
 
@@ -77,7 +77,7 @@ AMMO_CAPACITY: dict[str, int] = {"AMMO2": 200, "AMMO3": 50, "AMMO5": 50, "AMMO6"
 ROCKET_SPLASH = 128.0  # a rocket's blast radius: closer than this it hurts the shooter
 MELEE_REACH = 64.0  # fist and chainsaw reach (MELEERANGE)
 
-# The depth buffer's scale along the view axis (doom-facts §5, re-measured by `vdsg calibrate depth`).
+# The depth buffer's scale along the view axis (docs/doom.md §5, re-measured by `vdsg calibrate depth`).
 DEPTH_UNITS_PER_STEP = 7.3
 RANGE_SECTORS = 64
 

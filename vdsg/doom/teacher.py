@@ -1,6 +1,6 @@
 """The eye's teacher on DOOM: a Lesson from one ViZDoom state's labels and depth buffers.
 
-Per working column (same nearest samples as the eye's shrink, doom-facts §1.1–1.3, §5):
+Per working column (same nearest samples as the eye's shrink, docs/doom.md §1.1–1.3, §5):
 - a sprite in the labels buffer (values 2…254) names the column: category Monster → enemy;
   Health, Ammo, Armor, Weapon, Key, Powerup → pickup; any other sprite (decorations, corpses,
   barrels, puffs) leaves the column unnamed, since the eye has no word for it;

@@ -1,4 +1,4 @@
-"""The engine boundary: the only code that talks to an engine sits behind this protocol (DESIGN §3).
+"""The engine boundary: the only code that talks to an engine sits behind this protocol (docs/design.md §3).
 
 Call order, the way i_system.h writes it down:
   1. The caller constructs an engine with its configuration; a bad configuration raises EngineError

@@ -1,4 +1,4 @@
-"""Order intake: operator text -> spec orders, or a refusal that names its cause (DESIGN §2).
+"""Order intake: operator text -> spec orders, or a refusal that names its cause (docs/design.md §2).
 
 The public surface, re-exported from the modules that own it:
 

@@ -1,4 +1,4 @@
-"""Clause -> spec Order, through the spec.orders constructors only (DESIGN §2).
+"""Clause -> spec Order, through the spec.orders constructors only (docs/design.md §2).
 
 Intake never builds an Order itself: every clause form of orders.lark names one constructor, and
 the table below is the whole of the translation.

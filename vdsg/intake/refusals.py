@@ -3,7 +3,7 @@
 A refusal is decided once, at intake, from the text and the standing orders; it never depends on the
 situation. Whether a standing order is in force at a decision is a different question, answered by
 the runtime's receipts (spec.receipts: `in force` or `refused: not applicable now ...`). A cancelled
-order is neither: it was withdrawn. Keeping the three apart is DESIGN's "one field, one meaning".
+order is neither: it was withdrawn. Keeping the three apart is docs/design.md's "one field, one meaning".
 """
 
 from __future__ import annotations

@@ -100,7 +100,7 @@ class IntakeResult:
 class StandingOrders:
     """The operator's standing orders; intake takes a fraction of a millisecond (no Z3 runs).
 
-    For DESIGN's "orders apply at a decision boundary": call `preview(text)` when the text is typed
+    For docs/design.md's "orders apply at a decision boundary": call `preview(text)` when the text is typed
     (the refusal, if any, is answered at once) and `intake(text)` at the start of the next decision;
     the outcome is the same unless another phrase was taken in between.
     """

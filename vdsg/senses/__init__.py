@@ -1,4 +1,4 @@
-"""The senses the runtime owns: each reports a value and its own error (DESIGN §3).
+"""The senses the runtime owns: each reports a value and its own error (docs/design.md §3).
 
 odometer — pace and turn gain measured from the engine's own poses;
 eye — column labels, cards and a range profile from the rendered frame, taught by a teacher

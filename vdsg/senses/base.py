@@ -1,6 +1,6 @@
 """The Sense protocol and the Reading it returns: a value that always carries its own error.
 
-DESIGN §3: "senses report their own error". A Reading is what the console shows for a sense, so
+docs/design.md §3: "senses report their own error". A Reading is what the console shows for a sense, so
 the error and the agreement with a teacher live in the type rather than in a log line.
 """
 

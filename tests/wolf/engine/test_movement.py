@@ -1,4 +1,4 @@
-"""The player's movement constants and collision against the reference (WL_AGENT.C, wolf3d-rules §4)."""
+"""The player's movement constants and collision against the reference (WL_AGENT.C, docs/wolf.md §4)."""
 
 from __future__ import annotations
 

@@ -1,6 +1,6 @@
 """Wolfenstein 3D's numbers: units, speeds, map codes, hit points (WL_DEF.H, WL_ACT1/2.C, WL_AGENT.C).
 
-Every value here is a fact of the 1992 v1.4 source (see ../shared/reference/wolf3d-rules.md); the
+Every value here is a fact of the 1992 v1.4 source (see docs/wolf.md); the
 rest of the package names these constants instead of writing numbers. Positions are 16.16 fixed
 point "global units" (one tile = TILEGLOBAL), map y grows south, angles are integer degrees
 counter-clockwise from east.
