@@ -4,12 +4,16 @@
   through its logic interface), never the runtime;
 - the per-decision path never imports Z3 (it runs at order intake and in check-spec only);
 - every package folder is installed (a folder missing from pyproject's list would import from a
-  checkout and vanish from a wheel), and every package-data pattern matches a file.
+  checkout and vanish from a wheel), and every package-data pattern matches a file;
+- the reading path stays inside the repository: every `docs/X.md §N` cited anywhere names a file
+  that exists and a section heading in it (a quoted phrase after the citation appears in it), and
+  nothing cites a design document or engine notes that a clone does not contain.
 """
 
 from __future__ import annotations
 
 import ast
+import re
 import sys
 import tomllib
 from pathlib import Path
@@ -90,3 +94,106 @@ def test_ci_runs_the_readme_test_command_and_nothing_else() -> None:
     assert commands[-1] == "make test"
     assert all(c.startswith(("set ", "cd ")) for c in commands[:-1]), commands
     assert "make test" in (ROOT / "README.md").read_text(encoding="utf-8")
+
+
+# --- the reading path stays inside the repository ------------------------------------------------
+
+TEXT_SUFFIXES = (".py", ".md", ".lark", ".toml", ".txt", ".cfg", ".ini", ".json", ".yml", ".yaml")
+NOT_OURS = {".git", ".venv", "__pycache__", ".hypothesis", ".pytest_cache", "runs", "build", "dist"}
+CITING_FOLDERS = ("docs", "vdsg", "spec", "proofs", "grammar", "examples", "tests", "benchmarks")
+# `docs/design.md §1, §2`, `docs/doom.md §1.1–1.3, §5`, `docs/design.md's "one field, one meaning"`.
+CITED_TAIL = (r"\.md(?:'s)?"
+              r"(?P<sections>(?:[ ,;:]*§\s*\d+(?:\.\d+)*(?:\s*[–-]\s*§?\d+(?:\.\d+)*)?)*)"
+              r"(?:[ ,;:]*[\"“](?P<phrase>[^\"”\n]{3,80})[\"”])?")
+CITATION = re.compile(r"docs/(?P<doc>[A-Za-z0-9_-]+)" + CITED_TAIL)
+# Inside docs/ a document links its neighbours by their bare name: `[design.md §1](design.md)`.
+SIBLING_CITATION = re.compile(r"(?:docs/|(?<=\[))(?P<doc>[A-Za-z0-9_-]+)" + CITED_TAIL)
+SECTION = re.compile(r"§\s*(\d+(?:\.\d+)*)(?:\s*[–-]\s*§?(\d+(?:\.\d+)*))?")
+HEADING = re.compile(r"^#+\s+§(\d+(?:\.\d+)*)\b", re.MULTILINE)
+# What a clone does not contain: the design notes and engine notes the project was started from.
+# This module names them in order to forbid them, so it is the one file not searched for them.
+OUTSIDE = (re.compile(r"\bDESIGN\b"), re.compile(re.escape("../shared")),
+           re.compile(re.escape("shared/reference")),
+           re.compile(r"doom-facts|doom-linedefs|wolf3d-rules"))
+
+
+def text_files(*tops: str) -> list[Path]:
+    """The repository's own text files under `tops` (files or folders), nothing generated."""
+    found: list[Path] = []
+    for top in tops:
+        path = ROOT / top
+        if path.is_file():
+            found.append(path)
+            continue
+        for file in sorted(path.rglob("*")):
+            rel = file.relative_to(ROOT)
+            if file.is_file() and file.suffix in TEXT_SUFFIXES and not NOT_OURS & set(rel.parts) \
+                    and not any(part.endswith(".egg-info") for part in rel.parts):
+                found.append(file)
+    return found
+
+
+def citations() -> list[tuple[str, str, tuple[str, ...], str | None]]:
+    """(where, doc, sections, quoted phrase) for every `docs/X.md` citation in the tree."""
+    out = []
+    for file in text_files("README.md", "Makefile", *CITING_FOLDERS):
+        if file == Path(__file__).resolve():  # it writes citations as examples
+            continue
+        text = file.read_text(encoding="utf-8", errors="replace")
+        pattern = SIBLING_CITATION if file.parent == ROOT / "docs" else CITATION
+        for match in pattern.finditer(text):
+            line = text.count("\n", 0, match.start()) + 1
+            sections = tuple(s for pair in SECTION.findall(match["sections"]) for s in pair if s)
+            out.append((f"{file.relative_to(ROOT)}:{line}", match["doc"], sections, match["phrase"]))
+    return out
+
+
+def test_the_tree_cites_docs_at_all() -> None:
+    """The check below is not vacuous: the code does cite the documents by section."""
+    cited = {(doc, s) for _, doc, sections, _ in citations() for s in sections}
+    assert {("design", "1"), ("doom", "5"), ("wolf", "4")} <= cited
+
+
+def citation_problem(doc: str, sections: tuple[str, ...], phrase: str | None) -> str | None:
+    path = ROOT / "docs" / f"{doc}.md"
+    if not path.is_file():
+        return f"docs/{doc}.md does not exist"
+    text = path.read_text(encoding="utf-8")
+    missing = [s for s in sections if s not in set(HEADING.findall(text))]
+    if missing:
+        return f"docs/{doc}.md has no section heading §{', §'.join(missing)}"
+    if phrase is not None and " ".join(phrase.split()).lower() not in " ".join(text.split()).lower():
+        return f"docs/{doc}.md does not say `{phrase}`"
+    return None
+
+
+def test_every_docs_citation_names_a_file_and_a_section_that_exist() -> None:
+    problems = [f"{where}: {problem}" for where, doc, sections, phrase in citations()
+                if (problem := citation_problem(doc, sections, phrase)) is not None]
+    assert not problems, "\n".join(problems)
+
+
+def test_the_citation_check_catches_a_bad_citation() -> None:
+    assert citation_problem("design", ("1",), None) is None
+    assert citation_problem("design", ("99",), None) is not None
+    assert citation_problem("no-such-document", (), None) is not None
+    assert citation_problem("design", ("1",), "a phrase the design never says") is not None
+    match = CITATION.search('see docs/doom.md §1.1–1.3, §5 and more')
+    assert match is not None
+    assert [s for pair in SECTION.findall(match["sections"]) for s in pair if s] == ["1.1", "1.3", "5"]
+    assert all(any(p.search(t) for p in OUTSIDE) for t in (
+        "see " + "DESIGN §3", "../" + "shared/x.md", "shared/" + "reference/", "doom-" + "facts §2"))
+    assert not any(p.search("by design, the designer's docs/design.md") for p in OUTSIDE)
+
+
+def test_nothing_cites_what_a_clone_does_not_contain() -> None:
+    problems = []
+    for file in text_files("README.md", "docs", "vdsg", "spec", "proofs", "grammar", "examples", "tests"):
+        if file == Path(__file__).resolve():
+            continue
+        text = file.read_text(encoding="utf-8", errors="replace")
+        for pattern in OUTSIDE:
+            for hit in pattern.finditer(text):
+                line = text.count("\n", 0, hit.start()) + 1
+                problems.append(f"{file.relative_to(ROOT)}:{line} cites `{hit.group()}`")
+    assert not problems, "outside the repository:\n" + "\n".join(problems)
