@@ -22,7 +22,7 @@ from vdsg.actors.rules import RuleActor
 from vdsg.actuator import Actuator
 from vdsg.console import Console
 from vdsg.engines.fake import FAKE_UNITS, FakeEngine, Thing
-from vdsg.intake.desk import Desk
+from vdsg.intake import StandingOrders
 from vdsg.referee import Referee
 from vdsg.session import RunConfig, build_run
 from vdsg.engines.fake_situation import FakeSituation
@@ -44,7 +44,7 @@ def build_referee(engine_name: str, timeout_s: float, console: Console):
         run = build_run(RunConfig(orders=(STANDING,), timeout_s=timeout_s), record_path=None, console=console)
         return run.referee, run.play
     engine = FakeEngine(things=FAKE_WORLD, timeout_tics=int(timeout_s * FAKE_UNITS.tics_per_second))
-    referee = Referee(engine, FakeSituation(engine.units), RuleActor(engine.units), Actuator(engine.units), Desk(),
+    referee = Referee(engine, FakeSituation(engine.units), RuleActor(engine.units), Actuator(engine.units), StandingOrders(),
                       console=console)
 
     def play() -> dict:

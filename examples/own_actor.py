@@ -26,7 +26,7 @@ from vdsg.actuator import Actuator
 from vdsg.console import Console
 from vdsg.engines.fake import FAKE_UNITS, FakeEngine, Thing
 from vdsg.facts import Facts
-from vdsg.intake.desk import Desk
+from vdsg.intake import StandingOrders
 from vdsg.referee import Referee
 from vdsg.session import RunConfig, build_run
 from vdsg.engines.fake_situation import FakeSituation
@@ -85,7 +85,7 @@ def build(engine_name: str, actor: Actor, timeout_s: float, console: Console):
         run.referee.actor = actor  # the one seat an actor takes; everything else is the same run
         return run.referee, run.play
     engine = FakeEngine(things=FAKE_WORLD, timeout_tics=int(timeout_s * FAKE_UNITS.tics_per_second))
-    referee = Referee(engine, FakeSituation(engine.units), actor, Actuator(engine.units), Desk(), console=console)
+    referee = Referee(engine, FakeSituation(engine.units), actor, Actuator(engine.units), StandingOrders(), console=console)
 
     def play() -> dict:
         with engine:

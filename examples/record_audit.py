@@ -26,7 +26,7 @@ from vdsg.actuator import Actuator
 from vdsg.audit import audit
 from vdsg.console import Console
 from vdsg.engines.fake import FAKE_UNITS, FakeEngine, Thing
-from vdsg.intake.desk import Desk
+from vdsg.intake import StandingOrders
 from vdsg.record import RecordWriter, default_path
 from vdsg.referee import Referee
 from vdsg.session import RunConfig, build_run
@@ -50,7 +50,7 @@ def play_into(path: Path, engine_name: str, timeout_s: float) -> dict:
     engine = FakeEngine(things=FAKE_WORLD, timeout_tics=int(timeout_s * FAKE_UNITS.tics_per_second))
     with engine, RecordWriter(path) as record:
         referee = Referee(engine, FakeSituation(engine.units), RuleActor(engine.units), Actuator(engine.units),
-                          Desk(), record=record, console=console)
+                          StandingOrders(), record=record, console=console)
         return referee.run(seed=1, initial_orders=list(ORDERS))
 
 

@@ -32,39 +32,15 @@ from vdsg.decision import (
 from vdsg.engines.base import Engine, Observation, Outcome
 from vdsg.errors import ActorError, EngineError, RecordError
 from vdsg.facts import Facts
+from vdsg.intake import Heard, StandingOrders, hear
 from vdsg.record import RecordWriter
-from vdsg.spec import Order, Status, mask_command
+from vdsg.senses.base import Sense
+from vdsg.spec import Status, mask_command
 from vdsg.spec.buttons import Button
 
 
 class Situation(Protocol):
     def report(self, obs: Observation) -> Facts: ...
-
-
-@dataclass(frozen=True)
-class IntakeEvent:
-    """What intake made of one phrase: accepted, refused or cancelled, with the orders concerned."""
-
-    verdict: str  # "accepted" | "refused" | "cancelled"
-    text: str
-    detail: str = ""
-    orders: tuple[tuple[int, str, Order], ...] = ()  # (id, clause text, order)
-
-
-class OrderDesk(Protocol):
-    """Standing orders as the referee sees them (vdsg/intake/desk.py wraps vdsg.intake)."""
-
-    def standing(self) -> tuple[tuple[int, str, Order], ...]: ...
-    def take(self, text: str) -> list[IntakeEvent]: ...
-    def precheck(self, text: str) -> IntakeEvent | None: ...
-
-
-class Sense(Protocol):
-    """A sense run once per decision; its reading goes into the record and, when it speaks, the console."""
-
-    name: str
-
-    def observe(self, obs: Observation, facts: Facts, motion: Any) -> dict | None: ...
 
 
 @dataclass
@@ -82,7 +58,7 @@ class Referee:
         situation: Situation,
         actor: Actor,
         actuator: Actuator,
-        desk: OrderDesk,
+        orders: StandingOrders,
         *,
         record: RecordWriter | None = None,
         console: Console | None = None,
@@ -95,7 +71,7 @@ class Referee:
         self.situation = situation
         self.actor = actor
         self.actuator = actuator
-        self.desk = desk
+        self.orders = orders
         self.record = record
         self.console = console or Console("quiet")
         self.senses = tuple(senses)
@@ -103,42 +79,43 @@ class Referee:
         self.header = header or {}
         self.hooks = hooks or Hooks()
         self.ledger = DamageLedger(engine.units)
-        self._inbox: "queue.Queue[tuple[str, IntakeEvent | None]]" = queue.Queue()
+        self._inbox: "queue.Queue[Heard]" = queue.Queue()
         self._last_goal: str | None = None
         self._triggers = 0
         self._decisions = 0
 
     # --- orders --------------------------------------------------------------------------------
 
-    def submit(self, text: str) -> IntakeEvent | None:
+    def submit(self, text: str) -> Heard:
         """Thread-safe: parse now (an unparseable phrase is answered at once), apply at the next decision.
 
         Every phrase is queued, refused ones too, so the record keeps each one at the decision
         boundary where it was taken.
         """
-        early = self.desk.precheck(text)
-        if early is not None:
-            self.console.intake(None, early.verdict, early.text, early.detail)
-        self._inbox.put((text, early))
-        return early
+        heard = hear(text)
+        if heard.refusal is not None:
+            self.console.intake(None, "refused", heard.text, str(heard.refusal))
+        self._inbox.put(heard)
+        return heard
 
     def _apply_inbox(self, n: int, time_s: float) -> None:
         while True:
             try:
-                text, early = self._inbox.get_nowait()
+                heard = self._inbox.get_nowait()
             except queue.Empty:
                 return
-            for event in [early] if early is not None else self.desk.take(text):
-                if early is None:
-                    self.console.intake(time_s, event.verdict, event.text, event.detail)
-                for _, clause, _ in event.orders:
-                    if event.verdict == "cancelled":
-                        self.console.say(time_s, f"order {cancelled_sentence(clause)}")
-                        self.console.forget_receipt(clause)
+            result = self.orders.take(heard)
+            for verdict, detail, concerned in result.verdicts():
+                if heard.refusal is None:
+                    self.console.intake(time_s, verdict, result.text, detail)
+                for order in concerned:
+                    if verdict == "cancelled":
+                        self.console.say(time_s, f"order {cancelled_sentence(order.text)}")
+                        self.console.forget_receipt(order.text)
                 self._write({
-                    "type": "intake", "n": n, "verdict": event.verdict, "text": event.text,
-                    "detail": event.detail,
-                    "orders": [order_to_json(o, i, t) for i, t, o in event.orders],
+                    "type": "intake", "n": n, "verdict": verdict, "text": result.text,
+                    "detail": detail,
+                    "orders": [order_to_json(o.order, o.id, o.text) for o in concerned],
                 })
 
     # --- the loop ------------------------------------------------------------------------------
@@ -178,8 +155,8 @@ class Referee:
     def _decide(self, obs: Observation):
         facts = self.situation.report(obs)
         atoms = atoms_from_facts(facts)
-        standing = self.desk.standing()
-        orders = [o for _, _, o in standing]
+        standing = self.orders.entries
+        orders = list(self.orders.orders)
         admission = admit(atoms, orders)
         proposal = checked(self.actor.propose(facts, admission.domain), self.actor.name)
         goal = choose(admission, proposal.scores)
@@ -190,17 +167,17 @@ class Referee:
         for sense in self.senses:
             reading = sense.observe(obs, facts, act.motion)
             if reading is not None:
-                said = reading.pop("say", None)
-                if said:
-                    self.console.say(obs.tic / self.engine.units.tics_per_second, said, event="sense", sense=sense.name)
-                readings[sense.name] = reading
+                if reading.say:
+                    self.console.say(obs.tic / self.engine.units.tics_per_second, reading.say, event="sense",
+                                     sense=sense.name)
+                readings[sense.name] = reading.record()
         line = {
             "type": "decision",
             "n": self._decisions,
             "tic": obs.tic,
             "atoms": atoms.to_json(),
             "A": goal_names(admission.admissible),
-            "orders": [order_to_json(o, i, t) for i, t, o in standing],
+            "orders": [order_to_json(s.order, s.id, s.text) for s in standing],
             "receipts": [r.to_json() for r in admission.receipts],
             "met": admission.met,
             "A_O": goal_names(admission.domain),

@@ -16,7 +16,7 @@ from vdsg.actuator import Actuator
 from vdsg.console import Console
 from vdsg.engines.base import Engine
 from vdsg.errors import EngineError
-from vdsg.intake.desk import Desk
+from vdsg.intake import StandingOrders
 from vdsg.record import RecordWriter
 from vdsg.referee import Referee
 
@@ -115,7 +115,7 @@ def build_run(cfg: RunConfig, *, record_path: Path | None, console: Console, act
     config = cfg.to_json()
     config["actor"] = getattr(chosen, "name", type(chosen).__name__)
     referee = Referee(
-        engine, lane.situation, chosen, Actuator(engine.units, lane.router, lane.escape), Desk(),
+        engine, lane.situation, chosen, Actuator(engine.units, lane.router, lane.escape), StandingOrders(),
         record=record, console=console, senses=lane.senses, header={"config": config, **lane.header},
         hooks=lane.hooks,
     )

@@ -16,7 +16,7 @@ from vdsg.actuator import Actuator, Steer
 from vdsg.console import Console
 from vdsg.engines.fake import FakeEngine, Thing
 from vdsg.errors import EngineError
-from vdsg.intake.desk import Desk
+from vdsg.intake import StandingOrders
 from vdsg.record import RecordWriter
 from vdsg.referee import Referee
 from vdsg.engines.fake_situation import FakeSituation
@@ -53,7 +53,7 @@ class SlowEngine:
 def _play(episode, engine, router=None) -> dict:
     with RecordWriter(Path(episode.record_path)) as record:
         actuator = Actuator(engine.units, router)
-        referee = Referee(engine, FakeSituation(engine.units), RuleActor(engine.units), actuator, Desk(),
+        referee = Referee(engine, FakeSituation(engine.units), RuleActor(engine.units), actuator, StandingOrders(),
                           record=record, console=Console("quiet", io.StringIO()))
         return referee.run(episode.seed, list(episode.config.orders))
 

@@ -9,7 +9,7 @@ from vdsg.actors.rules import RuleActor
 from vdsg.actuator import Actuator
 from vdsg.console import Console
 from vdsg.engines.fake import FakeEngine, Thing
-from vdsg.intake.desk import Desk
+from vdsg.intake import StandingOrders
 from vdsg.record import RecordWriter
 from vdsg.referee import Referee
 from vdsg.engines.fake_situation import FakeSituation
@@ -29,7 +29,7 @@ def fake_run(tmp: Path, orders: Sequence[str] = (), *, things=ARENA, give_at=Non
     path = tmp / "record.jsonl"
     with RecordWriter(path) as record:
         referee = Referee(
-            engine, FakeSituation(engine.units), actor or RuleActor(engine.units), Actuator(engine.units), Desk(),
+            engine, FakeSituation(engine.units), actor or RuleActor(engine.units), Actuator(engine.units), StandingOrders(),
             record=record, console=Console("quiet"), max_decisions=max_decisions,
         )
         summary = referee.run(seed, list(orders))

@@ -113,7 +113,7 @@ def test_an_engine_that_fails_mid_run_leaves_a_summary_counting_every_recorded_d
     from vdsg.actors.rules import RuleActor
     from vdsg.actuator import Actuator
     from vdsg.console import Console
-    from vdsg.intake.desk import Desk
+    from vdsg.intake import StandingOrders
     from vdsg.record import RecordWriter
     from vdsg.referee import Referee
     from vdsg.engines.fake_situation import FakeSituation
@@ -121,7 +121,7 @@ def test_an_engine_that_fails_mid_run_leaves_a_summary_counting_every_recorded_d
     engine = Failing(things=ARENA, timeout_tics=800)
     path = tmp_path / "record.jsonl"
     with RecordWriter(path) as record:
-        referee = Referee(engine, FakeSituation(engine.units), RuleActor(engine.units), Actuator(engine.units), Desk(),
+        referee = Referee(engine, FakeSituation(engine.units), RuleActor(engine.units), Actuator(engine.units), StandingOrders(),
                           record=record, console=Console("quiet"))
         summary = referee.run(1, [])
     assert summary["outcome"] == "engine failed" and "died" in summary["error"]

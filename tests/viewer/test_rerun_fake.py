@@ -16,7 +16,7 @@ from vdsg.console import Console
 from vdsg.engines.base import Observation
 from vdsg.engines.fake import FakeEngine
 from vdsg.errors import RecordError
-from vdsg.intake.desk import Desk
+from vdsg.intake import StandingOrders
 from vdsg.record import RecordWriter
 from vdsg.referee import Referee
 from vdsg.session import Run, RunConfig
@@ -43,7 +43,7 @@ def fake_run(tmp_path, orders=("hold fire",), engine_type=FramedFake) -> Run:
     """A Run over the fake engine built by hand, as tests/runtime/fixtures.py builds its referee."""
     engine = engine_type(things=ARENA)
     record = RecordWriter(tmp_path / "record.jsonl")
-    referee = Referee(engine, FakeSituation(engine.units), RuleActor(engine.units), Actuator(engine.units), Desk(),
+    referee = Referee(engine, FakeSituation(engine.units), RuleActor(engine.units), Actuator(engine.units), StandingOrders(),
                       record=record, console=Console("quiet", io.StringIO()), max_decisions=DECISIONS)
     return Run(RunConfig(engine="fake", orders=tuple(orders)), engine, referee, record)
 

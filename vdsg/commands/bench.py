@@ -22,8 +22,8 @@ from vdsg.bench.table import ENGINE_FAILED, format_summary, format_table, progre
 from vdsg.commands.play import add_engine_arguments, config_from
 from vdsg.console import Console
 from vdsg.engines.base import Outcome
-from vdsg.errors import IntakeError, VdsgError
-from vdsg.intake.desk import Desk
+from vdsg.errors import VdsgError
+from vdsg.intake import preflight_orders
 from vdsg.session import RunConfig, build_run
 
 NAME = "bench"
@@ -46,7 +46,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     _check_arguments(args)
     config = config_from(args, seed=args.seed_base)
-    _check_orders(config)
+    preflight_orders(config.orders)
     out_dir = _out_dir(args.out)
     seeds = list(range(args.seed_base, args.seed_base + args.seeds))
     maps = list(dict.fromkeys(args.maps)) if args.maps else None
@@ -94,15 +94,6 @@ def _check_arguments(args: argparse.Namespace) -> None:
         raise VdsgError(f"--workers must be at least 1, not `{args.workers}`")
     if args.maps and args.map is not None:
         raise VdsgError("give either --map or --maps, not both")
-
-
-def _check_orders(config: RunConfig) -> None:
-    """Every order must be accepted at intake: a bench must not quietly run without its order."""
-    desk = Desk()
-    for text in config.orders:
-        for event in desk.take(text):
-            if event.verdict == "refused":
-                raise IntakeError(f"order `{text}` refused: {event.detail}")
 
 
 def _preflight(config: RunConfig) -> None:

@@ -11,7 +11,8 @@ from pathlib import Path
 
 from vdsg.console import Console
 from vdsg.engines.base import Outcome
-from vdsg.errors import IntakeError, RecordError, VdsgError
+from vdsg.errors import RecordError, VdsgError
+from vdsg.intake import preflight_orders
 from vdsg.record import default_path
 from vdsg.session import ACTORS, ENGINES, RunConfig, build_run
 
@@ -72,24 +73,9 @@ def config_from(args: argparse.Namespace, seed: int | None = None) -> RunConfig:
     )
 
 
-def refuse_bad_orders(orders: list[str]) -> None:
-    """--order phrases that intake would refuse (a typo, a contradiction) stop the run before it starts.
-
-    They are taken in order on a fresh desk, exactly as the referee will take them, so a phrase
-    that conflicts with an earlier --order is refused here too, naming it. Exit code 2.
-    """
-    from vdsg.intake import StandingOrders
-
-    desk = StandingOrders()
-    for text in orders:
-        result = desk.intake(text)
-        if result.refusal is not None:
-            raise IntakeError(f"--order `{text}` refused: {result.refusal}")
-
-
 def run(args: argparse.Namespace) -> int:
     console = Console("json" if args.json else "quiet" if args.quiet else "text")
-    refuse_bad_orders(args.order)
+    preflight_orders(args.order)
     record_path = Path(args.record) if args.record else default_path()
     if args.rerun:
         check_writable(Path(args.rerun))

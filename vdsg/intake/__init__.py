@@ -7,6 +7,9 @@ The public surface, re-exported from the modules that own it:
     compile_phrase(phrase) -> list[Order]     compile.py   one Order per ORDER clause
     StandingOrders().intake(text)             standing.py  -> IntakeResult (accepted / repeated /
                                                            cancelled, or refusal); .orders for the spec
+    hear(text) -> Heard; StandingOrders().take(heard)       the same, parsed when typed and applied
+                                                           later (the referee's decision boundary)
+    preflight_orders(texts) -> StandingOrders preflight.py command-line orders, refused before a run
     conflict_oracle().conflicts_among(orders) conflicts.py the minimal conflicting clause sets
     explain(order) -> Meaning                 meaning.py   goals, buttons, weapon, precondition in words
 
@@ -29,7 +32,8 @@ from .refusals import (
     NotStandingError,
     UnparseableError,
 )
-from .standing import IntakeResult, StandingOrder, StandingOrders
+from .preflight import preflight_orders
+from .standing import Heard, IntakeResult, StandingOrder, StandingOrders, hear
 
 __all__ = [
     "UNIVERSE",
@@ -42,6 +46,7 @@ __all__ = [
     "ContradictoryError",
     "ExcludedByOrderError",
     "Exclusion",
+    "Heard",
     "IntakeRefusal",
     "IntakeResult",
     "Meaning",
@@ -57,5 +62,7 @@ __all__ = [
     "compile_phrase",
     "conflict_oracle",
     "explain",
+    "hear",
     "parse_phrase",
+    "preflight_orders",
 ]

@@ -2,6 +2,9 @@
 
 `StandingOrders.intake(text)` is the whole of order intake: parse, compile, contradiction check
 against the phrase itself and against the orders already standing, then apply, all or nothing.
+The two halves can be taken apart in time, and the phrase is still parsed once: `hear(text)` parses
+it when it is typed (a phrase the grammar cannot read is refused at once), and
+`StandingOrders.take(heard)` applies it at the next decision boundary.
 The runtime reads `orders` (a tuple of spec Orders, in id order) at each decision; nothing here
 runs per decision, and the tuple changes only when a phrase is accepted.
 
@@ -97,6 +100,42 @@ class IntakeResult:
         }
 
 
+    def verdicts(self) -> list[tuple[str, str, tuple[StandingOrder, ...]]]:
+        """The phrase's effects as the record's intake lines name them: (verdict, detail, orders).
+
+        `refused` with the refusal's words; else `accepted` (new orders), `accepted` / `already
+        standing` (orders given again), `cancelled`, in that order; `accepted` / `nothing to change`
+        when the phrase changed nothing.
+        """
+        if self.refusal is not None:
+            return [("refused", str(self.refusal), ())]
+        out = []
+        if self.accepted:
+            out.append(("accepted", "", self.accepted))
+        if self.repeated:
+            out.append(("accepted", "already standing", self.repeated))
+        if self.cancelled:
+            out.append(("cancelled", "", self.cancelled))
+        return out or [("accepted", "nothing to change", ())]
+
+
+@dataclass(frozen=True)
+class Heard:
+    """A phrase as typed, parsed once: its clauses, or the refusal of a phrase the grammar cannot read."""
+
+    text: str
+    phrase: Phrase | None = None
+    refusal: IntakeRefusal | None = None
+
+
+def hear(text: str) -> Heard:
+    """Parse a phrase now, so an unreadable one is answered at once; `StandingOrders.take` applies it later."""
+    try:
+        return Heard(text, phrase=parse_phrase(text))
+    except IntakeRefusal as refusal:
+        return Heard(text, refusal=refusal)
+
+
 class StandingOrders:
     """The operator's standing orders; intake takes a fraction of a millisecond (no Z3 runs).
 
@@ -128,17 +167,20 @@ class StandingOrders:
             self._oracle = conflict_oracle()
         return self._oracle
 
-    def preview(self, text: str) -> IntakeResult:
+    def preview(self, text: str | Heard) -> IntakeResult:
         """What `intake(text)` would do now, without changing anything."""
-        try:
-            phrase = parse_phrase(text)
-        except IntakeRefusal as refusal:
-            return IntakeResult(text, refusal=refusal, standing=self._entries)
-        return _decide(self._entries, self._next_id, phrase, self.oracle())
+        heard = text if isinstance(text, Heard) else hear(text)
+        if heard.phrase is None:
+            return IntakeResult(heard.text, refusal=heard.refusal, standing=self._entries)
+        return _decide(self._entries, self._next_id, heard.phrase, self.oracle())
 
     def intake(self, text: str) -> IntakeResult:
         """Take one phrase: apply it whole when accepted; when refused, nothing changes."""
-        return self._apply(self.preview(text))
+        return self.take(hear(text))
+
+    def take(self, heard: Heard) -> IntakeResult:
+        """Apply a phrase already heard (parsed when it was typed); when refused, nothing changes."""
+        return self._apply(self.preview(heard))
 
     def cancel(self, order_id: int) -> IntakeResult:
         """Withdraw one standing order by id."""

@@ -8,6 +8,7 @@ over the movement while an escape is on.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -15,9 +16,29 @@ import numpy as np
 from vdsg.actuator import Motion
 from vdsg.engines.base import Observation, Pose, Units
 from vdsg.facts import Facts
+from vdsg.senses.base import Reading
 from vdsg.senses.eye.ranging import RangeProfile
 from vdsg.senses.odometer import Odometer
 from vdsg.stuck import BlockLearner, StuckGuard
+
+
+@dataclass(frozen=True, kw_only=True)
+class MotionReading(Reading):
+    """The odometer's pace (value, with its spread as error) and the stuck rule's state."""
+
+    turn_gain: float | None = None
+    settled_after: int | None = None
+    stuck_events: int = 0
+    escaping: bool = False
+
+    def record(self) -> dict[str, Any]:
+        return {
+            "pace": None if self.value is None else round(self.value, 2),
+            "turn_gain": None if self.turn_gain is None else round(self.turn_gain, 3),
+            "settled_after": self.settled_after,
+            "stuck_events": self.stuck_events,
+            "escaping": self.escaping,
+        }
 
 
 class BodyAwareBlocks:
@@ -86,15 +107,13 @@ class MotionSense:
         self._judged = judged
         self._from = facts.pose
 
-    def observe(self, obs: Observation, facts: Facts, motion: Any) -> dict | None:
+    def observe(self, obs: Observation, facts: Facts, motion: Any) -> MotionReading:
         o = self.odometer
-        return {
-            "pace": None if o.pace is None else round(o.pace, 2),
-            "turn_gain": None if o.turn_gain is None else round(o.turn_gain, 3),
-            "settled_after": o.settled_after,
-            "stuck_events": len(self.guard.events),
-            "escaping": self.guard.active,
-        }
+        pace = o.reading()
+        return MotionReading(
+            value=pace.value, error=pace.error, samples=pace.samples, turn_gain=o.turn_gain,
+            settled_after=o.settled_after, stuck_events=len(self.guard.events), escaping=self.guard.active,
+        )
 
 
 def profile_of(facts: Facts, units: Units) -> RangeProfile:

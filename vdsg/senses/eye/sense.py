@@ -4,10 +4,12 @@ one per engine package), and reports its agreement and ranging error as numbers.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from typing import Any, Protocol
 
 from vdsg.engines.base import Observation, Units
 from vdsg.facts import Facts
+from vdsg.senses.base import Reading
 from vdsg.senses.eye.lesson import Lesson
 from vdsg.senses.eye.model import Eye
 from vdsg.senses.odometer import Odometer
@@ -17,6 +19,23 @@ class Teacher(Protocol):
     """An engine's own buffers turned into a lesson for the eye (vdsg/senses/teacher_*.py)."""
 
     def lesson(self, obs: Observation) -> Lesson | None: ...
+
+
+@dataclass(frozen=True, kw_only=True)
+class EyeReading(Reading):
+    """The cards the eye reads now (value: their sentences), its ranging error and its agreement.
+
+    `agreement` is the fraction of columns the teacher agreed with over every look (the record's
+    figure); `teacher_agreement` the recent one.
+    """
+
+    agreement: float | None = None
+
+    def record(self) -> dict[str, Any]:
+        out: dict[str, Any] = {"agreement": _rounded(self.agreement)}
+        if self.value:
+            out["cards"] = list(self.value)
+        return out
 
 
 class EyeSense:
@@ -32,19 +51,18 @@ class EyeSense:
         self.speak_every = max(1, round(speak_every_s / units.seconds_per_decision))
         self._n = 0
 
-    def observe(self, obs: Observation, facts: Facts, motion: Any) -> dict | None:
+    def observe(self, obs: Observation, facts: Facts, motion: Any) -> EyeReading | None:
         if obs.frame is None:
             return None
         look = self.eye.look_and_learn(obs.frame, self.teacher.lesson(obs))
         self._n += 1
         score = self.eye.score
-        out: dict[str, Any] = {"agreement": _rounded(score.agreement)}
         cards = [c for c in look.cards if c.kind.word in ("enemy", "pickup", "door")]
-        if cards:
-            out["cards"] = [c.sentence(self.units) for c in cards[:4]]
-        if self._n % self.speak_every == 0:
-            out["say"] = self.eye.describe()
-        return out
+        return EyeReading(
+            value=tuple(c.sentence(self.units) for c in cards[:4]), error=score.epsilon(),
+            teacher_agreement=score.recent_agreement, samples=score.frames, agreement=score.agreement,
+            say=self.eye.describe() if self._n % self.speak_every == 0 else None,
+        )
 
 
 def _rounded(x: float | None) -> float | None:
