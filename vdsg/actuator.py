@@ -77,7 +77,7 @@ class Steer:
     pausing: bool = False  # the next step is a door or a lift: progress is expected to stall
 
 
-class Router(Protocol):
+class Steering(Protocol):
     """The navigator as the actuator sees it (vdsg/lane/ adapts each engine's navigator to this).
 
     `pickup` is the pickup HEAL or RESUPPLY goes for; None lets the route choose (EXPLORE).
@@ -86,7 +86,7 @@ class Router(Protocol):
     def steer(self, facts: Facts, goal: Goal, pickup: Pickup | None) -> Steer: ...
 
 
-class Escape(Protocol):
+class EscapeControl(Protocol):
     """The stuck rule's escape as the actuator sees it: while active it dictates the movement.
 
     `motion` is called every decision (so the rule sees every step); it returns the escape's
@@ -109,7 +109,7 @@ class Actuation:
 
 
 class Actuator:
-    def __init__(self, units: Units, router: Router | None = None, escape: Escape | None = None) -> None:
+    def __init__(self, units: Units, router: Steering | None = None, escape: EscapeControl | None = None) -> None:
         self.units = units
         self.router = router
         self.escape = escape

@@ -1,7 +1,7 @@
 """One lane per engine: how that engine's situation report, navigator and senses are wired together.
 
 A lane is the only place that knows which engine-specific parts go with which engine; everything it
-returns is used through engine-neutral protocols (Situation, Router, Escape, Sense).
+returns is used through engine-neutral protocols (Situation, Steering, EscapeControl, Sense).
 """
 
 from __future__ import annotations

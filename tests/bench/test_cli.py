@@ -45,7 +45,7 @@ def test_an_unknown_actor_is_refused(capsys, tmp_path):
 
 def test_a_refused_order_is_refused_before_any_episode(capsys, tmp_path):
     err = refused(capsys, ["--order", "dance wildly", "--out", str(tmp_path)])
-    assert err.startswith("vdsg: order `dance wildly` refused")
+    assert err.startswith("vdsg: --order `dance wildly` refused")
     assert not any(tmp_path.iterdir())
 
 

@@ -1,7 +1,7 @@
 """The motion sense: the odometer and the stuck rule, on any engine.
 
 `MotionSense` measures the pilot's own pace and turn gain from what it asked and where it went,
-runs the stuck rule on the same evidence, and — through the actuator's Escape protocol — takes
+runs the stuck rule on the same evidence, and — through the actuator's EscapeControl protocol — takes
 over the movement while an escape is on.
 """
 
