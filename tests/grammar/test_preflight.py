@@ -20,7 +20,7 @@ def refusal(capsys, argv) -> str:
 
 @pytest.mark.parametrize("orders, expected", [
     (["dance wildly"], "vdsg: --order `dance wildly` refused: "),
-    (["hold fire", "attack"], "vdsg: --order `attack` refused: "),
+    (["hold fire", "only attack"], "vdsg: --order `only attack` refused: "),
 ])
 def test_play_interactive_play_and_bench_refuse_with_the_same_line(capsys, tmp_path, orders, expected):
     flags = [x for text in orders for x in ("--order", text)]
@@ -36,7 +36,7 @@ def test_play_interactive_play_and_bench_refuse_with_the_same_line(capsys, tmp_p
 
 def test_a_conflict_with_an_earlier_order_names_it():
     with pytest.raises(IntakeError) as caught:
-        preflight_orders(["hold fire", "attack"])
+        preflight_orders(["hold fire", "only attack"])
     assert "#1 `hold fire`" in str(caught.value)
 
 
