@@ -17,7 +17,7 @@ from .constants import (
 )
 from .doors import is_area_connected, open_door
 from .sight import check_line, check_sight
-from .world import Actor, World, tile_index
+from .world import WorldActor, World, tile_index
 
 DIAGONAL = {(EAST, NORTH): NORTHEAST, (NORTH, EAST): NORTHEAST, (EAST, SOUTH): SOUTHEAST,
             (SOUTH, EAST): SOUTHEAST, (WEST, NORTH): NORTHWEST, (NORTH, WEST): NORTHWEST,
@@ -28,14 +28,14 @@ REACTION_DIVISOR = {GUARD: 4, SS: 6, MUTANT: 6, DOG: 8}  # temp2 = 1 + RndT()/n;
 # --- spawning ------------------------------------------------------------------------------------
 
 
-def new_state(ob: Actor, name: str) -> None:
+def new_state(ob: WorldActor, name: str) -> None:
     ob.state = ob.states[name]
     ob.ticcount = ob.state.tics
 
 
-def spawn_new_obj(world: World, kind: str, tilex: int, tiley: int, state: str) -> Actor:
+def spawn_new_obj(world: World, kind: str, tilex: int, tiley: int, state: str) -> WorldActor:
     """SpawnNewObj: a random phase into a timed first state (one RndT draw), marked on its tile."""
-    ob = Actor(world.new_uid(), kind, tilex, tiley, STATE_TABLES[kind])
+    ob = WorldActor(world.new_uid(), kind, tilex, tiley, STATE_TABLES[kind])
     ob.state = ob.states[state]
     ob.ticcount = world.rnd() % ob.state.tics if ob.state.tics else 0
     i = tile_index(tilex, tiley)
@@ -54,7 +54,7 @@ def _ambush_area(world: World, i: int) -> int:
     return code
 
 
-def spawn_stand(world: World, kind: str, tilex: int, tiley: int, direction: int) -> Actor:
+def spawn_stand(world: World, kind: str, tilex: int, tiley: int, direction: int) -> WorldActor:
     ob = spawn_new_obj(world, kind, tilex, tiley, "stand")
     ob.speed = SPDDOG if kind == DOG else SPDPATROL
     world.game.killtotal += 1
@@ -70,7 +70,7 @@ def spawn_stand(world: World, kind: str, tilex: int, tiley: int, direction: int)
     return ob
 
 
-def spawn_patrol(world: World, kind: str, tilex: int, tiley: int, direction: int) -> Actor:
+def spawn_patrol(world: World, kind: str, tilex: int, tiley: int, direction: int) -> WorldActor:
     """SpawnPatrol: starts active, already walking toward the next tile in its direction."""
     ob = spawn_new_obj(world, kind, tilex, tiley, "path1")
     ob.speed = SPDDOG if kind == DOG else SPDPATROL
@@ -88,7 +88,7 @@ def spawn_patrol(world: World, kind: str, tilex: int, tiley: int, direction: int
     return ob
 
 
-def spawn_boss(world: World, kind: str, tilex: int, tiley: int, direction: int) -> Actor:
+def spawn_boss(world: World, kind: str, tilex: int, tiley: int, direction: int) -> WorldActor:
     ob = spawn_new_obj(world, kind, tilex, tiley, "stand")
     ob.speed = SPDPATROL
     ob.hitpoints = START_HITPOINTS[kind][world.game.difficulty]
@@ -98,7 +98,7 @@ def spawn_boss(world: World, kind: str, tilex: int, tiley: int, direction: int) 
     return ob
 
 
-def spawn_dead_guard(world: World, tilex: int, tiley: int) -> Actor:
+def spawn_dead_guard(world: World, tilex: int, tiley: int) -> WorldActor:
     return spawn_new_obj(world, "dead guard", tilex, tiley, "stand")
 
 
@@ -110,7 +110,7 @@ def _free_for(world: World, x: int, y: int, door_ok: bool) -> tuple[bool, int]:
     if not (0 <= x < MAPSIZE and 0 <= y < MAPSIZE):
         return False, -1
     check = world.actorat[y * MAPSIZE + x]
-    if isinstance(check, Actor):
+    if isinstance(check, WorldActor):
         return not check.flags & FL_SHOOTABLE, -1
     if not check:
         return True, -1
@@ -119,7 +119,7 @@ def _free_for(world: World, x: int, y: int, door_ok: bool) -> tuple[bool, int]:
     return False, -1
 
 
-def try_walk(world: World, ob: Actor) -> bool:
+def try_walk(world: World, ob: WorldActor) -> bool:
     """TryWalk: step the destination one tile in ob.dir if free (a door: open it and wait)."""
     if ob.dir == NODIR:
         return False
@@ -144,7 +144,7 @@ def try_walk(world: World, ob: Actor) -> bool:
     return True
 
 
-def _try_dirs(world: World, ob: Actor, dirs: list[int], turnaround: int) -> bool:
+def _try_dirs(world: World, ob: WorldActor, dirs: list[int], turnaround: int) -> bool:
     for d in dirs:
         if d == NODIR or d == turnaround:
             continue
@@ -154,7 +154,7 @@ def _try_dirs(world: World, ob: Actor, dirs: list[int], turnaround: int) -> bool
     return False
 
 
-def select_dodge_dir(world: World, ob: Actor) -> None:
+def select_dodge_dir(world: World, ob: WorldActor) -> None:
     """SelectDodgeDir: toward the player but sideways first, chosen with one RndT draw."""
     if ob.flags & FL_FIRSTATTACK:
         turnaround = NODIR  # turning around is only allowed right after noticing the player
@@ -179,7 +179,7 @@ def select_dodge_dir(world: World, ob: Actor) -> None:
     ob.dir = NODIR
 
 
-def select_chase_dir(world: World, ob: Actor) -> None:
+def select_chase_dir(world: World, ob: WorldActor) -> None:
     """SelectChaseDir: the axis directions toward the player, the old one, a sweep, then reverse."""
     olddir = ob.dir
     turnaround = OPPOSITE[olddir]
@@ -206,7 +206,7 @@ def select_chase_dir(world: World, ob: Actor) -> None:
     ob.dir = NODIR
 
 
-def move_obj(world: World, ob: Actor, move: int) -> None:
+def move_obj(world: World, ob: WorldActor, move: int) -> None:
     """MoveObj: advance `move` units in ob.dir, undone if it would come within MINACTORDIST of the player."""
     dx, dy = DIR_STEP[ob.dir]
     if not (dx or dy):
@@ -222,12 +222,12 @@ def move_obj(world: World, ob: Actor, move: int) -> None:
     ob.distance -= move
 
 
-def _snap(ob: Actor) -> None:
+def _snap(ob: WorldActor) -> None:
     ob.x = (ob.tilex << 16) + 0x8000
     ob.y = (ob.tiley << 16) + 0x8000
 
 
-def _wait_for_door(world: World, ob: Actor) -> bool:
+def _wait_for_door(world: World, ob: WorldActor) -> bool:
     """True while the door ob walks into is not yet fully open (it keeps asking it to open)."""
     door = world.doors[-ob.distance - 1]
     open_door(world, door)
@@ -240,7 +240,7 @@ def _wait_for_door(world: World, ob: Actor) -> bool:
 # --- noticing ------------------------------------------------------------------------------------
 
 
-def first_sighting(world: World, ob: Actor) -> None:
+def first_sighting(world: World, ob: WorldActor) -> None:
     """FirstSighting: attack mode, chase state, chase speed."""
     new_state(ob, "chase1")
     if ob.kind == HANS:
@@ -252,7 +252,7 @@ def first_sighting(world: World, ob: Actor) -> None:
     ob.flags |= FL_ATTACKMODE | FL_FIRSTATTACK
 
 
-def sight_player(world: World, ob: Actor) -> bool:
+def sight_player(world: World, ob: WorldActor) -> bool:
     """SightPlayer: sight or noise starts a reaction countdown; when it runs out, FirstSighting."""
     if ob.temp2:
         ob.temp2 -= 1
@@ -280,11 +280,11 @@ def sight_player(world: World, ob: Actor) -> bool:
 # --- thinks --------------------------------------------------------------------------------------
 
 
-def t_stand(world: World, ob: Actor) -> None:
+def t_stand(world: World, ob: WorldActor) -> None:
     sight_player(world, ob)
 
 
-def _select_path_dir(world: World, ob: Actor) -> None:
+def _select_path_dir(world: World, ob: WorldActor) -> None:
     spot = world.plane1[tile_index(ob.tilex, ob.tiley)] - ICONARROWS
     if 0 <= spot < 8:
         ob.dir = spot
@@ -293,7 +293,7 @@ def _select_path_dir(world: World, ob: Actor) -> None:
         ob.dir = NODIR
 
 
-def t_path(world: World, ob: Actor) -> None:
+def t_path(world: World, ob: WorldActor) -> None:
     if sight_player(world, ob):
         return
     if ob.dir == NODIR:
@@ -318,7 +318,7 @@ SHOOT_STATE = {GUARD: "shoot1", OFFICER: "shoot1", SS: "shoot1", MUTANT: "shoot1
                GRETEL: "shoot1"}
 
 
-def t_chase(world: World, ob: Actor) -> None:
+def t_chase(world: World, ob: WorldActor) -> None:
     """T_Chase: with a clear line, maybe start shooting (chance 16/dist per tic), else dodge."""
     if world.game.playstate == "victorious":
         return
@@ -350,7 +350,7 @@ def t_chase(world: World, ob: Actor) -> None:
             return
 
 
-def t_dog_chase(world: World, ob: Actor) -> None:
+def t_dog_chase(world: World, ob: WorldActor) -> None:
     """T_DogChase: always dodging; jumps when the player is within reach on both axes."""
     if ob.dir == NODIR:
         select_dodge_dir(world, ob)

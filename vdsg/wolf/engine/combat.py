@@ -20,7 +20,7 @@ from .projection import CENTERX, SHOOTDELTA
 from .sight import check_line
 from .statinfo import GOLD_KEY_TYPE, MACHINE_GUN_TYPE, SMALL_CLIP_TYPE
 from .visibility import update_visibility
-from .world import Actor, World, tile_index
+from .world import WorldActor, World, tile_index
 
 # attackinfo: per weapon, per frame, the frame's attack (0 none, 1 gun, 2 knife, 3 MG loop, 4 chain
 # loop+shot, -1 end)
@@ -47,7 +47,7 @@ def take_damage(world: World, points: int) -> None:
 # --- actors take damage ---------------------------------------------------------------------------
 
 
-def death_scream(world: World, ob: Actor) -> None:
+def death_scream(world: World, ob: WorldActor) -> None:
     """A_DeathScream draws the RNG (sound choice) and the draws keep the stream exact."""
     if world.map_slot % 10 == 9 and ob.kind in (GUARD, OFFICER, SS, DOG, MUTANT) and not world.rnd():
         return
@@ -55,7 +55,7 @@ def death_scream(world: World, ob: Actor) -> None:
         world.rnd()
 
 
-def kill_actor(world: World, ob: Actor) -> None:
+def kill_actor(world: World, ob: WorldActor) -> None:
     """KillActor: points, death sequence, drop, and the body stops blocking the player."""
     ob.tilex, ob.tiley = ob.x >> 16, ob.y >> 16
     give_points(world, KILL_POINTS[ob.kind])
@@ -73,7 +73,7 @@ def kill_actor(world: World, ob: Actor) -> None:
     ob.flags |= FL_NONMARK
 
 
-def damage_actor(world: World, ob: Actor, damage: int) -> None:
+def damage_actor(world: World, ob: WorldActor, damage: int) -> None:
     """DamageActor: noise; double damage before attack mode; kill, or wake and enter pain."""
     world.madenoise = True
     if not ob.flags & FL_ATTACKMODE:
@@ -92,7 +92,7 @@ def damage_actor(world: World, ob: Actor, damage: int) -> None:
 # --- enemies attack -------------------------------------------------------------------------------
 
 
-def t_shoot(world: World, ob: Actor) -> None:
+def t_shoot(world: World, ob: WorldActor) -> None:
     """T_Shoot: the hit-scan rule (two RndT draws on a hit, one on a miss)."""
     if not is_area_connected(world, ob.areanumber) or not check_line(world, ob):
         return
@@ -108,7 +108,7 @@ def t_shoot(world: World, ob: Actor) -> None:
         take_damage(world, roll >> 2 if dist < 2 else roll >> 3 if dist < 4 else roll >> 4)
 
 
-def t_bite(world: World, ob: Actor) -> None:
+def t_bite(world: World, ob: WorldActor) -> None:
     """T_Bite: within a tile (plus MINDIST) on both axes, 180/256 to bite for RndT()>>4."""
     p = world.player
     if abs(p.x - ob.x) - TILEGLOBAL <= MINACTORDIST and abs(p.y - ob.y) - TILEGLOBAL <= MINACTORDIST:
@@ -116,7 +116,7 @@ def t_bite(world: World, ob: Actor) -> None:
             take_damage(world, world.rnd() >> 4)
 
 
-def _visible(world: World, ob: Actor) -> bool:
+def _visible(world: World, ob: WorldActor) -> bool:
     update_visibility(world)
     return bool(ob.flags & FL_VISABLE)
 
@@ -134,7 +134,7 @@ def cmd_fire(world: World) -> None:
     g.weaponframe = 1
 
 
-def _targets(world: World) -> list[Actor]:
+def _targets(world: World) -> list[WorldActor]:
     """Shootable actors on screen near the middle column, nearest (by transx) first."""
     update_visibility(world)
     found = [a for a in world.actors

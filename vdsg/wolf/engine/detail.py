@@ -25,7 +25,7 @@ from .projection import FOV_DEG, PIXEL_FOCAL, SCALE
 from .render import ColumnTeacher
 from .statinfo import PICKUP_CLASS, STATIC_TYPES
 from .use import use_target
-from .world import Actor, Door, Static, World
+from .world import WorldActor, Door, Static, World
 
 WOLF_WEAPONS = (Weapon.KNIFE, Weapon.PISTOL, Weapon.MACHINE_GUN, Weapon.CHAINGUN)
 
@@ -200,7 +200,7 @@ def _door_info(world: World, door: Door) -> DoorInfo:
                     has_key(world, door.lock))
 
 
-def _actor_info(world: World, actor: Actor, drawn: frozenset[int]) -> ActorInfo:
+def _actor_info(world: World, actor: WorldActor, drawn: frozenset[int]) -> ActorInfo:
     x, y = wolf_to_pose(actor.x, actor.y)
     px, py = wolf_to_pose(world.player.x, world.player.y)
     facing = None if actor.dir == NODIR else float(DIR_ANGLE[actor.dir])

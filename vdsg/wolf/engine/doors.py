@@ -13,7 +13,7 @@ from .constants import (
     AREATILE, DOOR_OPEN_MAX, DOOR_STEP, DR_CLOSED, DR_CLOSING, DR_OPEN, DR_OPENING, LOCK_GOLD, LOCK_4,
     MAPSIZE, MAXDOORS, MINDIST, NUMAREAS, OPENTICS, TILESHIFT,
 )
-from .world import Actor, Door, World, tile_index
+from .world import WorldActor, Door, World, tile_index
 from vdsg.errors import MapFormatError
 
 
@@ -89,7 +89,7 @@ def open_door(world: World, door: Door) -> None:
 
 
 def _overlaps_from_side(check: object, axis_value: int, tile: int, sign: int) -> bool:
-    return isinstance(check, Actor) and ((axis_value + sign * MINDIST) >> TILESHIFT) == tile
+    return isinstance(check, WorldActor) and ((axis_value + sign * MINDIST) >> TILESHIFT) == tile
 
 
 def doorway_blocked(world: World, door: Door) -> bool:

@@ -13,7 +13,7 @@ from .constants import (
     THRUST_CAP, TILESHIFT, FL_SHOOTABLE,
 )
 from .fixed import c_div, cos_frac, fixed_by_frac, sin_frac, wrap_angle
-from .world import Actor, World, tile_index
+from .world import WorldActor, World, tile_index
 
 
 def try_move(world: World, x: int, y: int) -> bool:
@@ -25,13 +25,13 @@ def try_move(world: World, x: int, y: int) -> bool:
         base = ty * MAPSIZE
         for tx in range(xl, xh + 1):
             check = actorat[base + tx]
-            if check and not isinstance(check, Actor):
+            if check and not isinstance(check, WorldActor):
                 return False
     for ty in range(max(yl - 1, 0), min(yh + 1, MAPSIZE - 1) + 1):
         base = ty * MAPSIZE
         for tx in range(max(xl - 1, 0), min(xh + 1, MAPSIZE - 1) + 1):
             check = actorat[base + tx]
-            if (isinstance(check, Actor) and check.flags & FL_SHOOTABLE
+            if (isinstance(check, WorldActor) and check.flags & FL_SHOOTABLE
                     and -MINACTORDIST <= x - check.x <= MINACTORDIST
                     and -MINACTORDIST <= y - check.y <= MINACTORDIST):
                 return False

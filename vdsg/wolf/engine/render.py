@@ -23,7 +23,7 @@ from .raycast import KIND_DOOR, KIND_NAMES, Cast
 from .statinfo import PICKUP_CLASS, STATIC_TYPES
 from .textures import CEILING_TEXEL, COLUMN_ENTRIES, FLOOR_TEXEL, Textures, unpack_rgb
 from .visibility import current_view, update_visibility
-from .world import Actor, Static, World
+from .world import WorldActor, Static, World
 
 ROWS = np.arange(VIEW_HEIGHT, dtype=np.int64)[:, None]
 
@@ -111,7 +111,7 @@ def _draw_walls(world: World, cast: Cast, textures: Textures, heights: np.ndarra
     return canvas
 
 
-def _rotation(actor: Actor, view: View, viewx: int) -> int:
+def _rotation(actor: WorldActor, view: View, viewx: int) -> int:
     """CalcRotate: which of the eight views faces the eye (two-view pain frames: 0 or 4)."""
     if not actor.state.rotate:
         return 0
@@ -120,8 +120,8 @@ def _rotation(actor: Actor, view: View, viewx: int) -> int:
     return 4 * (angle // 180) if actor.state.rotate == 2 else angle // 45
 
 
-def _sprite_kind(item: Actor | Static) -> str:
-    if isinstance(item, Actor):
+def _sprite_kind(item: WorldActor | Static) -> str:
+    if isinstance(item, WorldActor):
         return item.kind if item.flags & FL_SHOOTABLE or item.state.phase not in ("dying", "dead") else "corpse"
     kind = STATIC_TYPES[item.type]
     return PICKUP_CLASS[kind.item] if kind.item else kind.category
@@ -148,7 +148,7 @@ def _collect_sprites(world: World, view: View, spotvis: np.ndarray, textures: Te
     return sprites
 
 
-def _seen(actor: Actor, spotvis: np.ndarray, world: World) -> bool:
+def _seen(actor: WorldActor, spotvis: np.ndarray, world: World) -> bool:
     i = actor.tiley * MAPSIZE + actor.tilex
     if spotvis[i]:
         return True

@@ -12,7 +12,7 @@ from __future__ import annotations
 from .constants import EAST, MAPSIZE, MINSIGHT, NORTH, SOUTH, UNSIGNEDSHIFT, WEST
 from .doors import is_area_connected
 from .fixed import c_div
-from .world import Actor, World
+from .world import WorldActor, World
 
 
 def _blocked(world: World, x: int, y: int, intercept: int) -> bool:
@@ -31,7 +31,7 @@ def _clamp_step(delta: int, deltafrac: int) -> int:
     return max(-0x7FFF, min(0x7FFF, step))
 
 
-def check_line(world: World, ob: Actor) -> bool:
+def check_line(world: World, ob: WorldActor) -> bool:
     """True when the straight line from `ob` to the player is unobstructed."""
     p = world.player
     x1, y1 = ob.x >> UNSIGNEDSHIFT, ob.y >> UNSIGNEDSHIFT
@@ -67,7 +67,7 @@ def check_line(world: World, ob: Actor) -> bool:
     return True
 
 
-def check_sight(world: World, ob: Actor) -> bool:
+def check_sight(world: World, ob: WorldActor) -> bool:
     """CheckSight: connected area; automatic within MINSIGHT; cardinal facing test; then CheckLine."""
     if not is_area_connected(world, ob.areanumber):
         return False

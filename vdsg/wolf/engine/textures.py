@@ -19,7 +19,7 @@ from .constants import LOCK_ELEVATOR, LOCK_NONE, MAX_WALL_CODE
 from .palette import vga_palette
 from .statinfo import PICKUP_CLASS, STATIC_TYPES
 from .vswap import Vswap
-from .world import Actor, Static
+from .world import WorldActor, Static
 
 GENERATED_DOORWALL = 2 * MAX_WALL_CODE  # 126: door pages follow the 63 wall codes' pairs
 SPRITE_STAT_0 = 2
@@ -88,7 +88,7 @@ class Textures:
 
     # --- sprites ------------------------------------------------------------------------------------
 
-    def actor_image(self, actor: Actor, rotation: int) -> tuple[np.ndarray, np.ndarray]:
+    def actor_image(self, actor: WorldActor, rotation: int) -> tuple[np.ndarray, np.ndarray]:
         if self.vswap is not None:
             found = self._vswap_sprite(actor.state.shape + rotation)
             if found is not None:

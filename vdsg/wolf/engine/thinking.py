@@ -12,18 +12,18 @@ from .actors import THINKS
 from .combat import death_scream, t_bite, t_shoot
 from .constants import FL_NEVERMARK, FL_NONMARK
 from .doors import is_area_connected
-from .world import Actor, World
+from .world import WorldActor, World
 
 ACTIONS = {"T_Shoot": t_shoot, "T_Bite": t_bite, "A_DeathScream": death_scream}
 
 
-def _think(world: World, ob: Actor) -> None:
+def _think(world: World, ob: WorldActor) -> None:
     name = ob.state.think
     if name:
         THINKS[name](world, ob)
 
 
-def _mark(world: World, ob: Actor) -> None:
+def _mark(world: World, ob: WorldActor) -> None:
     if ob.flags & FL_NEVERMARK:
         return
     i = ob.tiley * 64 + ob.tilex
@@ -32,7 +32,7 @@ def _mark(world: World, ob: Actor) -> None:
     world.actorat[i] = ob
 
 
-def do_actor(world: World, ob: Actor) -> None:
+def do_actor(world: World, ob: WorldActor) -> None:
     if not ob.active and not is_area_connected(world, ob.areanumber):
         return
     if not ob.flags & (FL_NONMARK | FL_NEVERMARK):

@@ -3,7 +3,7 @@
 Only containers live here; the rules that change them live in one module each (doors, movement,
 actors, ...). Tiles are indexed `y * 64 + x` everywhere (map y grows south). `actorat` follows the
 original exactly: 0 = free, a small int = solid (wall code, 0x80 | door for a shut or moving door,
-1 for a blocking static), or an Actor standing on (or walking into) that tile.
+1 for a blocking static), or a WorldActor standing on (or walking into) that tile.
 """
 
 from __future__ import annotations
@@ -60,7 +60,9 @@ class State:
     next: str
 
 
-class Actor:
+class WorldActor:
+    """One of the world's moving things (Wolf3D's objtype: guards, dogs, bosses, ...); not vdsg.actors' Actor."""
+
     __slots__ = ("uid", "kind", "x", "y", "tilex", "tiley", "areanumber", "dir", "state", "ticcount",
                  "flags", "hitpoints", "speed", "distance", "temp2", "active", "viewx", "viewheight",
                  "transx", "transy", "states")
@@ -166,7 +168,7 @@ class World:
         self.doors: list[Door] = []
         self.statics: list[Static] = []  # statobjlist slots in order (a taken slot may be reused)
         self.all_statics: list[Static] = []  # every static ever spawned, by uid
-        self.actors: list[Actor] = []
+        self.actors: list[WorldActor] = []
         self.player = Player(0, 0, 0)
         self.game = GameState(difficulty)
         self.counters = Counters()
