@@ -25,7 +25,8 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 from tests.navigator.follower import embedded_iwad, follow, make_game  # noqa: E402
-from vdsg.doom.navigator import Navigator  # noqa: E402
+from vdsg.navigator.navigator import Navigator  # noqa: E402
+from vdsg.doom.mapsource import navigator_from_wad  # noqa: E402
 
 
 def machine() -> str:
@@ -87,7 +88,7 @@ def main() -> int:
     parser.add_argument("--cold", type=int, default=200, help="cold replans to time")
     args = parser.parse_args()
     t0 = time.perf_counter()
-    nav = Navigator.from_wad(embedded_iwad(), "E1M1", skill=3)
+    nav = navigator_from_wad(embedded_iwad(), "E1M1", skill=3)
     build_ms = (time.perf_counter() - t0) * 1000.0
     grid = nav.grid
     print(f"machine: {machine()}")
@@ -96,10 +97,10 @@ def main() -> int:
     game = make_game("E1M1", skill=3, seed=1)
     try:
         to_exit = follow(nav, game, 600)
-        exits = nav.exit_targets
-        nav.exit_targets = []  # hide the exit: explore every reachable corner instead
+        exits = nav.source.exit_targets
+        nav.source.exit_targets = []  # hide the exit: explore every reachable corner instead
         exploring = follow(nav, game, args.explore)
-        nav.exit_targets = exits
+        nav.source.exit_targets = exits
     finally:
         game.close()
     print(f"walk to the exit: {to_exit.decisions} decisions, exit reached: {to_exit.exited}")

@@ -300,7 +300,8 @@ def instrument_stages(stages: StageClock) -> Callable[[Any], None]:
         inner = getattr(ref.situation, "inner", None)
         nav = run.extras.get("navigator")
         if nav is not None:
-            nav.update_heights = stages.timed("navigator heights", nav.update_heights, "situation report")
+            nav.source.update_heights = stages.timed("navigator heights", nav.source.update_heights,
+                                                     "situation report")
             nav.plan = stages.timed("navigator plan", nav.plan, "actuator")
         if inner is not None and getattr(inner, "ground", None) is not None:
             inner.ground.rooms = stages.timed("ground around (grid)", inner.ground.rooms, "situation report")

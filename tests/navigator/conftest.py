@@ -23,6 +23,6 @@ def e1m1(iwad):
 
 @pytest.fixture()
 def e1m1_nav(iwad):
-    from vdsg.doom.navigator import Navigator
+    from vdsg.doom.mapsource import navigator_from_wad
 
-    return Navigator.from_wad(iwad, "E1M1", skill=3)
+    return navigator_from_wad(iwad, "E1M1", skill=3)

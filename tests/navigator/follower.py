@@ -12,7 +12,7 @@ import math
 import os
 from dataclasses import dataclass, field
 
-from vdsg.doom.navigator import Navigator
+from vdsg.navigator.navigator import Navigator
 
 TICS = 4
 MAX_TURN_PER_TIC = 30.0
@@ -79,8 +79,7 @@ def follow(nav: Navigator, game, decisions: int, stop_at_exit: bool = True) -> F
             break
         state = game.get_state()
         x, y, angle = (float(v) for v in state.game_variables)
-        if nav.wants_heights:
-            nav.update_heights((s.id, s.floor_height, s.ceiling_height) for s in state.sectors)
+        nav.source.observe_heights(((s.id, s.floor_height, s.ceiling_height) for s in state.sectors), nav.decision)
         t0, c0 = time.perf_counter(), time.thread_time()
         plan = nav.plan(x, y, angle)
         result.plan_ms.append((time.perf_counter() - t0) * 1000.0)

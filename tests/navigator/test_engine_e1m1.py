@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import pytest
 
-from vdsg.doom.navigator import Navigator
+from vdsg.doom.mapsource import navigator_from_wad
 from tests.navigator.follower import embedded_iwad, follow, make_game
 
 DECISIONS = 300
@@ -16,7 +16,7 @@ DECISIONS = 300
 
 @pytest.mark.engine
 def test_following_the_plan_reaches_the_exit_of_e1m1():
-    nav = Navigator.from_wad(embedded_iwad(), "E1M1", skill=3)
+    nav = navigator_from_wad(embedded_iwad(), "E1M1", skill=3)
     game = make_game("E1M1", skill=3, seed=1)
     try:
         result = follow(nav, game, DECISIONS)

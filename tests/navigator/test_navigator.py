@@ -6,7 +6,7 @@ import math
 
 import pytest
 
-from vdsg.doom.navigator import Navigator
+from vdsg.doom.mapsource import doom_navigator
 from vdsg.navigator import Pickup
 from vdsg.navigator.grid import Cell
 from tests.navigator.synthetic import Room, Special, build_map
@@ -30,7 +30,7 @@ def two_rooms(door_special=None, key=False, closed_room=False):
     if closed_room:
         rooms.append(Room(700, 0, 800, 100))
     things = ((5, 200, 200),) if key else ()
-    return Navigator(build_map(rooms, tuple(specials), things, start=(48, 48)), skill=3)
+    return doom_navigator(build_map(rooms, tuple(specials), things, start=(48, 48)), skill=3)
 
 
 def test_the_exit_is_found_and_routed_to():
@@ -82,10 +82,10 @@ def test_a_closed_door_is_used_on_arrival():
     assert plan.reason == "opening a door on the way to the exit switch"
     assert not nav.plan(216, 128, 0.0).use_now  # released: USE acts on a press
     # The heights are looked at again: still closed and not rising, so press again.
-    nav.update_heights([(1, 0.0, 0.0)])
+    nav.source.update_heights([(1, 0.0, 0.0)])
     assert nav.plan(216, 128, 0.0).use_now
     # Rising: never press (a second USE on a rising door shuts it).
-    nav.update_heights([(1, 0.0, 16.0)])
+    nav.source.update_heights([(1, 0.0, 16.0)])
     nav.plan(216, 128, 0.0)
     assert not nav.plan(216, 128, 0.0).use_now
 
@@ -125,24 +125,24 @@ def lift_level():
     specials = (Special(192, 32, 192, 160, 62, tag=1, front=0),
                 Special(256, 32, 256, 160, 88, tag=1, front=2),
                 Special(448, 80, 448, 112, EXIT, front=2))
-    return Navigator(build_map(rooms, specials, start=(48, 96)), skill=3)
+    return doom_navigator(build_map(rooms, specials, start=(48, 96)), skill=3)
 
 
 def test_a_lift_is_called_ridden_and_left():
     nav = lift_level()
     plan = nav.plan(150, 96, 0.0)  # 42 units from the lift's switch, facing it
     assert plan.target_kind == "lift" and plan.use_now and "calling the lift" in plan.reason
-    nav.update_heights([(1, 0.0, 192.0)])  # it came down
+    nav.source.update_heights([(1, 0.0, 192.0)])  # it came down
     plan = nav.plan(160, 96, 0.0)
     assert plan.target_kind == "lift" and not plan.wait and "boarding the lift" in plan.reason
     on_lift = nav.plan(224, 96, 0.0)  # standing on it, down at 0: the high room is 64 up
     assert on_lift.wait and on_lift.target_kind == "lift" and "riding the lift" in on_lift.reason
-    nav.update_heights([(1, 64.0, 192.0)])
+    nav.source.update_heights([(1, 64.0, 192.0)])
     assert not nav.plan(224, 96, 0.0).wait
 
 
 def test_exploring_without_an_exit_then_coverage_laps():
-    nav = Navigator(build_map([Room(0, 0, 160, 160)], start=(48, 48)), skill=3)
+    nav = doom_navigator(build_map([Room(0, 0, 160, 160)], start=(48, 48)), skill=3)
     first = nav.plan(48, 48, 0.0)
     assert first.target_kind == "unvisited" and first.reason.startswith("exploring: nearest unvisited area")
     kinds = []
@@ -189,8 +189,8 @@ def test_a_key_seen_vanishing_beside_the_pilot_is_taken():
 
 def test_a_solid_thing_blocks_its_cells():
     lamp = 2028  # a floor lamp, radius 16
-    open_room = Navigator(build_map([Room(0, 0, 256, 256)], start=(48, 48)), skill=3)
-    with_lamp = Navigator(build_map([Room(0, 0, 256, 256)], things=((lamp, 128, 128),),
+    open_room = doom_navigator(build_map([Room(0, 0, 256, 256)], start=(48, 48)), skill=3)
+    with_lamp = doom_navigator(build_map([Room(0, 0, 256, 256)], things=((lamp, 128, 128),),
                                     start=(48, 48)), skill=3)
     c = with_lamp.grid.cell_of(128, 128)
     assert open_room.grid.free[c.iy, c.ix] and not with_lamp.grid.free[c.iy, c.ix]
@@ -199,9 +199,9 @@ def test_a_solid_thing_blocks_its_cells():
 def test_a_door_opened_by_a_remote_switch_is_not_planned_through_while_closed():
     rooms = [Room(0, 0, 256, 256), Room(256, 96, 272, 160, ceiling=0, tag=7), Room(272, 0, 528, 256)]
     specials = (Special(0, 96, 0, 160, 103, tag=7, front=0), Special(528, 112, 528, 144, EXIT, front=2))
-    nav = Navigator(build_map(rooms, specials, start=(48, 48)), skill=3)
-    door = nav.features.doors[1]
+    nav = doom_navigator(build_map(rooms, specials, start=(48, 48)), skill=3)
+    door = nav.source.features.doors[1]
     assert door.opened_by == "switch" and not door.assumed_passable
     assert not nav.exit_check.reachable_without_keys
-    nav.update_heights([(1, 0.0, 124.0)])  # someone pressed the switch: now it is open
+    nav.source.update_heights([(1, 0.0, 124.0)])  # someone pressed the switch: now it is open
     assert nav.plan(48, 48, 0.0).target_kind == "exit"

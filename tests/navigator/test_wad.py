@@ -88,7 +88,7 @@ def test_a_later_pwad_overrides_the_map(tmp_path, iwad):
 
 def test_a_skill_out_of_range_is_refused(iwad):
     from vdsg.errors import EngineError
-    from vdsg.doom.navigator import Navigator
+    from vdsg.doom.mapsource import navigator_from_wad
 
     with pytest.raises(EngineError, match="skill `7` is not between 1 and 5"):
-        Navigator.from_wad(iwad, "E1M1", skill=7)
+        navigator_from_wad(iwad, "E1M1", skill=7)

@@ -13,7 +13,8 @@ from tests.navigator.synthetic import Room, build_map
 from vdsg.engines.base import Pose
 from vdsg.facts import CLEARANCE_BEARINGS
 from vdsg.doom.lane import GridGround
-from vdsg.doom.navigator import Navigator
+from vdsg.navigator.navigator import Navigator
+from vdsg.doom.mapsource import doom_navigator, navigator_from_wad
 from vdsg.navigator.grid import key_mask
 
 
@@ -32,7 +33,7 @@ def walked(nav: Navigator, pose: Pose, bearing: float, horizon: float) -> float:
 
 
 def test_a_wall_ahead_bounds_the_room_ahead_and_not_behind() -> None:
-    nav = Navigator(build_map([Room(0, 0, 512, 256)], start=(64, 128)), skill=3)
+    nav = doom_navigator(build_map([Room(0, 0, 512, 256)], start=(64, 128)), skill=3)
     ground = GridGround(nav)
     east = ground.rooms(Pose(400.0, 128.0, 0.0), CLEARANCE_BEARINGS, 96.0)
     assert east[CLEARANCE_BEARINGS.index(0.0)] < 96.0  # the east wall is 112 away, less the body
@@ -43,7 +44,7 @@ def test_a_wall_ahead_bounds_the_room_ahead_and_not_behind() -> None:
 def test_rooms_match_the_walk_on_e1m1() -> None:
     import vizdoom
 
-    e1m1_nav = Navigator.from_wad(os.path.join(os.path.dirname(vizdoom.__file__), "freedoom1.wad"), "E1M1", skill=3)
+    e1m1_nav = navigator_from_wad(os.path.join(os.path.dirname(vizdoom.__file__), "freedoom1.wad"), "E1M1", skill=3)
     ground = GridGround(e1m1_nav)
     grid = e1m1_nav.grid
     rng = np.random.default_rng(7)

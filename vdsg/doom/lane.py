@@ -4,37 +4,18 @@ from __future__ import annotations
 
 import numpy as np
 
-from vdsg.actuator import Steer
 from vdsg.engines.base import Observation, Pose
-from vdsg.facts import Facts, Pickup
+from vdsg.facts import Facts
 from vdsg.lane import Lane
 from vdsg.doom.teacher import DoomTeacherAdapter
 from vdsg.senses.eye.sense import EyeSense
 from vdsg.senses.motion import MotionSense
 from vdsg.doom.door_rays import DoorRays
-from vdsg.navigator import pickups as nav_pickups
 from vdsg.navigator.grid import key_mask
-from vdsg.doom.navigator import Navigator
+from vdsg.doom.mapsource import navigator_from_wad
+from vdsg.navigator.navigator import Navigator, navigator_header
+from vdsg.navigator.steering import NavigatorRouter
 from vdsg.doom.situation import DoomSituation
-from vdsg.spec import Goal
-
-
-class NavRouter:
-    """The navigator as the actuator's Router: one plan per decision, for the goal in hand."""
-
-    def __init__(self, nav: Navigator) -> None:
-        self.nav = nav
-        self.last_plan = None
-
-    def steer(self, facts: Facts, goal: Goal, pickup: Pickup | None) -> Steer:
-        wanted = []
-        if pickup is not None:
-            wanted = [nav_pickups.Pickup(pickup.id, pickup.x, pickup.y, pickup.name)]
-        plan = self.nav.plan(facts.pose.x, facts.pose.y, facts.pose.angle_deg, wanted=wanted, now_tic=facts.tic)
-        self.last_plan = plan
-        reason = plan.reason if not plan.notes else f"{plan.reason} ({'; '.join(plan.notes)})"
-        return Steer(plan.waypoint, reason, plan.use_now, f"{plan.target_kind}:{plan.target_id}", plan.wait,
-                     pausing=plan.target_kind in ("door", "lift"))
 
 
 class DoomLaneSituation:
@@ -46,8 +27,8 @@ class DoomLaneSituation:
         self._keys: frozenset[str] = frozenset()
 
     def report(self, obs: Observation) -> Facts:
-        if self.nav is not None and obs.detail is not None and self.nav.wants_heights:
-            self.nav.update_heights(obs.detail.sector_heights)
+        if self.nav is not None and obs.detail is not None:
+            self.nav.update(obs.detail)
         facts = self.inner.report(obs)
         if self.nav is not None:
             for colour in facts.keys_held - self._keys:
@@ -80,27 +61,15 @@ class GridGround:
         return tuple(float(r) for r in room)
 
 
-def navigator_header(nav: Navigator) -> dict:
-    check = nav.exit_check
-    return {
-        "grid_cells": [int(nav.grid.nx), int(nav.grid.ny)],
-        "cell": nav.grid.cell,
-        "exits": list(check.exits),
-        "keys_on_map": list(check.keys_on_map),
-        "exit_reachable_without_keys": check.reachable_without_keys,
-        "exit_reachable_with_map_keys": check.reachable_with_map_keys,
-    }
-
-
 def doom_lane(cfg, engine) -> Lane:
     nav = None
     if cfg.navigate:
-        nav = Navigator.from_wad(str(engine.iwad), engine.map_name, [str(p) for p in engine.pwads], engine.skill)
+        nav = navigator_from_wad(str(engine.iwad), engine.map_name, [str(p) for p in engine.pwads], engine.skill)
     report = DoomSituation(engine.units, ground=GridGround(nav) if nav is not None else None)
     if nav is not None:
         report.set_reachability(lambda pickup_id: pickup_id not in nav.memory.given_up)
     situation = DoomLaneSituation(report, nav)
-    header = {"navigator": None if nav is None else navigator_header(nav)}
+    header = {"navigator": None if nav is None else navigator_header(nav, list(nav.exit_check.exits))}
     motion = MotionSense(engine.units, nav)
     senses: list = [motion]
     if cfg.eye:
@@ -108,8 +77,8 @@ def doom_lane(cfg, engine) -> Lane:
         if nav is not None:
             from vdsg.doom.teacher import door_tolerance
 
-            door_rays = DoorRays(nav.map, list(nav.features.doors), door_tolerance(engine.units))
+            door_rays = DoorRays(nav.source.map, list(nav.source.features.doors), door_tolerance(engine.units))
             rays = door_rays.along
         senses.append(EyeSense(engine.units, DoomTeacherAdapter(engine.units, rays), odometer=motion.odometer))
-    return Lane(situation=situation, router=NavRouter(nav) if nav else None, escape=motion,
+    return Lane(situation=situation, router=NavigatorRouter(nav) if nav else None, escape=motion,
                 senses=tuple(senses), header=header, extras={"navigator": nav})

@@ -1,7 +1,8 @@
-"""The navigator: the engine-neutral grid, routes, exploration and give-up memory.
+"""The navigator: the engine-neutral plan loop, grid, routes, exploration and give-up memory.
 
-Each engine's package builds its own map of a level on these parts (vdsg/doom/navigator.py,
-vdsg/wolf/navigator.py).
+`Navigator` (navigator.py) plans over a level's `MapSource` (mapsource.py), which each engine's
+package implements on these parts (vdsg/doom/mapsource.py, vdsg/wolf/mapsource.py);
+`NavigatorRouter` (steering.py) is the navigator as the actuator's Router, for both engines.
 """
 
 from vdsg.navigator.grid import Body, Cell, Grid

@@ -1,7 +1,7 @@
 """The Wolfenstein 3D lane: the bundled engine, its situation report, and the tile-grid navigator.
 
 `build_wolf_engine(cfg)` makes the engine from a RunConfig; `wolf_lane(cfg, engine)` wires the
-situation report (vdsg/wolf/situation.py) and the navigator (vdsg/wolf/navigator.py)
+situation report (vdsg/wolf/situation.py) and the navigator over the tile map (vdsg/wolf/mapsource.py)
 behind the same Situation and Router protocols the DOOM lane uses, so everything after the facts
 is the runtime both engines share. The lane also keeps the door ledger: how many decisions were
 spent at doors (see DoorLedger), counted from the record lines the referee writes.
@@ -15,21 +15,20 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Mapping
 
-from vdsg.actuator import Steer
 from vdsg.engines.base import Observation
 from vdsg.wolf.engine import WolfEngine
 from vdsg.wolf.engine.constants import TICS_PER_SECOND
 from vdsg.errors import EngineError
-from vdsg.facts import Facts, Pickup
+from vdsg.facts import Facts
 from vdsg.lane import Lane
 from vdsg.senses.eye.sense import EyeSense
 from vdsg.senses.motion import MotionSense
-from vdsg.navigator import pickups as nav_pickups
-from vdsg.wolf.navigator import WolfNavigator
+from vdsg.navigator.navigator import Navigator, navigator_header
+from vdsg.navigator.steering import NavigatorRouter
+from vdsg.wolf.mapsource import wolf_navigator
 from vdsg.wolf.sentences import DOOR_PHRASES, is_door_sentence
 from vdsg.referee import Hooks
 from vdsg.wolf.situation import WolfSituation
-from vdsg.spec import Goal
 
 DOOR_DEFINITION = ("a decision is spent at a door when the route it executed had, as its next step, a "
                    "door tile not yet fully open (or one opening that the pilot stands beside): the "
@@ -55,12 +54,12 @@ def wolf_lane(cfg, engine: WolfEngine) -> Lane:
     if cfg.navigate:
         # The level as the engine reports it at the start of this seed's episode: the navigator's
         # map. The referee resets again before its first decision (resets are deterministic).
-        nav = WolfNavigator.from_detail(engine.reset(cfg.seed).detail, engine.units)
+        nav = wolf_navigator(engine.reset(cfg.seed).detail, engine.units)
     ledger = DoorLedger()
     report = WolfSituation(engine.units)
     if nav is not None:
         report.set_reachability(lambda pickup_id: pickup_id not in nav.memory.given_up)
-    header = {"navigator": None if nav is None else navigator_header(nav), "doors": DOOR_DEFINITION}
+    header = {"navigator": None if nav is None else wolf_navigator_header(nav), "doors": DOOR_DEFINITION}
     # The same senses as on DOOM, in tiles: the odometer and the stuck rule as the actuator's
     # escape, and the eye taught by the renderer's own ray per column.
     motion = MotionSense(engine.units, nav)
@@ -70,7 +69,7 @@ def wolf_lane(cfg, engine: WolfEngine) -> Lane:
 
         senses.append(EyeSense(engine.units, WolfTeacher(engine.units), odometer=motion.odometer))
     return Lane(situation=WolfLaneSituation(report, nav, ledger),
-                router=WolfRouter(nav) if nav is not None else None, escape=motion, senses=tuple(senses),
+                router=NavigatorRouter(nav) if nav is not None else None, escape=motion, senses=tuple(senses),
                 header=header, hooks=Hooks(on_decision=[ledger.on_decision]),
                 extras={"navigator": nav, "doors": ledger})
 
@@ -115,7 +114,7 @@ class DoorLedger:
 class WolfLaneSituation:
     """The Wolfenstein situation report, after telling the navigator what the engine reports now."""
 
-    def __init__(self, report: WolfSituation, nav: WolfNavigator | None, ledger: DoorLedger) -> None:
+    def __init__(self, report: WolfSituation, nav: Navigator | None, ledger: DoorLedger) -> None:
         self.inner = report
         self.nav = nav
         self.ledger = ledger
@@ -134,21 +133,6 @@ class WolfLaneSituation:
         return self.inner.report(obs)
 
 
-class WolfRouter:
-    """The Wolfenstein navigator as the actuator's Router: one plan per call, for the goal in hand."""
-
-    def __init__(self, nav: WolfNavigator) -> None:
-        self.nav = nav
-        self.last_plan = None
-
-    def steer(self, facts: Facts, goal: Goal, pickup: Pickup | None) -> Steer:
-        wanted = [] if pickup is None else [nav_pickups.Pickup(pickup.id, pickup.x, pickup.y, pickup.name)]
-        plan = self.nav.plan(facts.pose.x, facts.pose.y, facts.pose.angle_deg, wanted=wanted, now_tic=facts.tic)
-        self.last_plan = plan
-        return Steer(plan.waypoint, plan.reason, plan.use_now, f"{plan.target_kind}:{plan.target_id}", plan.wait,
-                     pausing=plan.target_kind == "door")  # at a door progress stalls by design
-
-
 def door_tally_of_record(path: str | Path) -> DoorLedger:
     """The door ledger of a recorded run, from its decision lines alone."""
     ledger = DoorLedger()
@@ -160,18 +144,11 @@ def door_tally_of_record(path: str | Path) -> DoorLedger:
     return ledger
 
 
-def navigator_header(nav: WolfNavigator) -> dict:
-    check = nav.exit_check
-    return {
-        "grid_cells": [int(nav.grid.nx), int(nav.grid.ny)],
-        "cell": nav.grid.cell,
-        "exits": [{"tile": list(t.key[1]), "what": t.label} for t in nav.exit_targets],
-        "keys_on_map": list(check.keys_on_map),
-        "doors": len(nav.doors),
-        "locked_doors": sorted({d.lock for d in nav.doors.values() if d.lock not in ("none", "elevator")}),
-        "exit_reachable_without_keys": check.reachable_without_keys,
-        "exit_reachable_with_map_keys": check.reachable_with_map_keys,
-    }
+def wolf_navigator_header(nav: Navigator) -> dict:
+    doors = nav.source.doors
+    return navigator_header(
+        nav, [{"tile": list(t.key[1]), "what": t.label} for t in nav.source.exit_targets],
+        doors=len(doors), locked_doors=sorted({d.lock for d in doors.values() if d.lock not in ("none", "elevator")}))
 
 
 def _map_number(text: str | None) -> int:

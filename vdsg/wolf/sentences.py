@@ -1,4 +1,7 @@
-"""The console sentence of a Wolfenstein plan, and the one test of whether a sentence is "at a door".
+"""Wolfenstein's words in a plan's sentence, and the one test of whether a sentence is "at a door".
+
+The sentence itself is written once for every engine (vdsg/navigator/sentences.py); this module
+gives the door words and the locked door at hand.
 
 The door sentences begin with one of DOOR_PHRASES, so a recorded decision can be classified from
 its route sentence alone (`is_door_sentence`): the door share of a run is computed from its record.
@@ -9,8 +12,6 @@ from __future__ import annotations
 from typing import Mapping
 
 from vdsg.wolf.engine.detail import DoorInfo
-from vdsg.navigator.geometry import compass
-from vdsg.navigator.route import Target
 from vdsg.wolf.ahead import Ahead
 from vdsg.wolf.grid import LOCK_BITS
 
@@ -22,24 +23,15 @@ DOOR_PHRASES = {
 NEAR_LOCKED_TILES = 1.5  # "at a locked door" when its centre is this close (the adjacent tile)
 
 
-def describe(target: Target, ahead: Ahead, distance_m: float, x: float, y: float, lap: int,
-             exit_known: bool) -> tuple[str, str]:
-    """(target_kind, sentence) for a plan heading for `target`, `distance_m` metres away."""
-    where = compass(target.point[0] - x, target.point[1] - y)
-    goal = f"{target.label} the exit needs" if target.kind == "key" and exit_known else target.label
-    if ahead.at_door:
-        door = ahead.door
-        which = f"{DOOR_PHRASES[ahead.mode]} at {tuple(door.tile)}"
-        if ahead.mode == "door-wait":
-            which += " to open"
-        return "door", f"{which} on the way to {goal}"
-    if target.kind == "unvisited":
-        return "unvisited", f"exploring: nearest unvisited area {distance_m:.0f} m {where}"
-    if target.kind == "coverage":
-        return "coverage", f"coverage lap {lap}: nearest unvisited area {distance_m:.0f} m {where}"
-    if ahead.mode == "arrive" and target.kind == "exit":
-        return "exit", f"at {goal}: using it"
-    return target.kind, f"to {goal}, {distance_m:.0f} m {where}"
+def way(ahead: Ahead) -> tuple[str, str] | None:
+    """("door", "opening the door at (12, 5)") while the next step enters a door not yet open;
+    None when walking or arriving."""
+    if not ahead.at_door:
+        return None
+    which = f"{DOOR_PHRASES[ahead.mode]} at {tuple(ahead.door.tile)}"
+    if ahead.mode == "door-wait":
+        which += " to open"
+    return "door", which
 
 
 def locked_door_near(doors: Mapping[int, DoorInfo], x: float, y: float, keys: int) -> str | None:

@@ -8,7 +8,7 @@ import pytest
 from vdsg.wolf.engine import UNITS, WolfEngine
 from vdsg.navigator.grid import DIRECTIONS
 from vdsg.wolf.grid import DOOR_ENTER_COST, LOCK_BITS, WolfGrid, keys_to_bits, wolf_body
-from vdsg.wolf.navigator import WolfNavigator
+from vdsg.wolf.mapsource import wolf_navigator
 
 from .levels import engine_on
 
@@ -122,36 +122,36 @@ def test_one_tile_corridors_stay_open_for_the_players_box(tmp_path):
     rows = ("##########", "#>......S#", "##########")
     with engine_on(tmp_path, rows) as engine:
         d = engine.reset(0).detail
-    nav = WolfNavigator.from_detail(d, UNITS)
-    assert all(edge(nav.wolf_grid, (x, 1), EAST) for x in range(1, 7))
+    nav = wolf_navigator(d, UNITS)
+    assert all(edge(nav.source.wolf_grid, (x, 1), EAST) for x in range(1, 7))
     plan = nav.plan(d.player.x, d.player.y, d.player.angle_deg)
     assert plan.target_kind == "exit" and plan.waypoint == pytest.approx((7.5, -1.5))
     assert nav.exit_check.reachable_without_keys
 
 
 def test_the_elevator_and_the_tile_to_throw_it_from(rooms):
-    nav = WolfNavigator.from_detail(rooms, UNITS)
-    (target,) = nav.exit_targets
+    nav = wolf_navigator(rooms, UNITS)
+    (target,) = nav.source.exit_targets
     stand = target.payload
     assert stand.switch == (13, 1)
     assert stand.stands == (((12, 1), 0.0),)  # west of the switch, facing east (east/west only)
-    assert [nav.wolf_grid.tile_of_flat(c) for c in target.cells] == [(12, 1)]
+    assert [nav.source.wolf_grid.tile_of_flat(c) for c in target.cells] == [(12, 1)]
     assert target.aim == pytest.approx((13.5, -1.5))
 
 
 def test_a_locked_door_needs_its_key(rooms):
-    nav = WolfNavigator.from_detail(rooms, UNITS)
+    nav = wolf_navigator(rooms, UNITS)
     check = nav.exit_check
     assert check.keys_on_map == ("gold",)
     assert not check.reachable_without_keys and check.reachable_with_map_keys
-    start = nav.wolf_grid.flat_of_tile(1, 1)
-    assert nav.router.route(nav.exit_targets[0], start, 0) is None
-    assert nav.router.route(nav.exit_targets[0], start, keys_to_bits(["gold"])) is not None
-    assert nav.router.route(nav.key_targets["gold"], start, 0) is not None
+    start = nav.source.wolf_grid.flat_of_tile(1, 1)
+    assert nav.router.route(nav.source.exit_targets[0], start, 0) is None
+    assert nav.router.route(nav.source.exit_targets[0], start, keys_to_bits(["gold"])) is not None
+    assert nav.router.route(nav.source.key_targets["gold"], start, 0) is not None
 
 
 def test_plans_go_for_the_key_the_elevator_needs_then_for_the_elevator(rooms):
-    nav = WolfNavigator.from_detail(rooms, UNITS)
+    nav = wolf_navigator(rooms, UNITS)
     p = rooms.player
     plan = nav.plan(p.x, p.y, p.angle_deg)
     assert plan.target_kind == "key" and plan.target_id == "gold"
@@ -160,7 +160,7 @@ def test_plans_go_for_the_key_the_elevator_needs_then_for_the_elevator(rooms):
     plan = nav.plan(p.x, p.y, p.angle_deg)
     assert plan.target_kind == "exit" and plan.notes == ("picked up the gold key",)
     assert plan.reason.startswith("picked up the gold key; to the elevator")
-    path_tiles = [nav.wolf_grid.tile_of_point(x, y) for x, y in plan.path]
+    path_tiles = [nav.source.wolf_grid.tile_of_point(x, y) for x, y in plan.path]
     assert (9, 1) in path_tiles and path_tiles[-1] == (12, 1)  # through the gold door, to the stand
 
 
@@ -168,7 +168,7 @@ def test_beside_a_locked_door_without_its_key_the_sentence_says_so(tmp_path):
     rows = ("##########", "#.>[...S##", "#...######", "#.k.######", "##########")
     with engine_on(tmp_path, rows) as engine:
         d = engine.reset(0).detail
-    nav = WolfNavigator.from_detail(d, UNITS)
+    nav = wolf_navigator(d, UNITS)
     plan = nav.plan(d.player.x, d.player.y, d.player.angle_deg)
     assert plan.reason.startswith("at a gold-locked door without the gold key; to the gold key the exit needs")
     nav.key_taken("gold")
@@ -176,7 +176,7 @@ def test_beside_a_locked_door_without_its_key_the_sentence_says_so(tmp_path):
 
 
 def test_the_route_distance_is_tiles_walked_not_the_door_penalty(open_room):
-    nav = WolfNavigator.from_detail(open_room, UNITS)
+    nav = wolf_navigator(open_room, UNITS)
     p = open_room.player
     plan = nav.plan(p.x, p.y, p.angle_deg)
     assert plan.target_kind == "exit"
@@ -187,16 +187,16 @@ def test_the_route_distance_is_tiles_walked_not_the_door_penalty(open_room):
 def test_shipped_map_one_exit_needs_the_gold_key():
     with WolfEngine(1) as engine:
         d = engine.reset(1).detail
-    nav = WolfNavigator.from_detail(d, UNITS)
+    nav = wolf_navigator(d, UNITS)
     assert nav.exit_check.keys_on_map == ("gold",)
     assert not nav.exit_check.reachable_without_keys and nav.exit_check.reachable_with_map_keys
-    assert len(nav.exit_targets) == len(d.grid.elevator_switches) == 1
+    assert len(nav.source.exit_targets) == len(d.grid.elevator_switches) == 1
 
 
 def test_a_learned_block_never_covers_a_door_and_the_grid_rebuilds_on_a_new_tile_map(rooms):
     import dataclasses
 
-    nav = WolfNavigator.from_detail(rooms, UNITS)
+    nav = wolf_navigator(rooms, UNITS)
     door = next(d for d in rooms.doors if d.lock == "none" and d.vertical)
     assert nav.learn_blocked([(door.x, door.y)]) == []
     assert nav.learn_blocked([(6.5, -2.5)]) != []
@@ -204,7 +204,7 @@ def test_a_learned_block_never_covers_a_door_and_the_grid_rebuilds_on_a_new_tile
     walls = rooms.grid.wall_code.copy()
     walls[2, 6] = 1  # a tile map with one more wall: a new TileGrid object, as the engine makes one
     nav.update(dataclasses.replace(rooms, grid=dataclasses.replace(rooms.grid, wall_code=walls)))
-    assert nav.grid.version > version and not free(nav.wolf_grid, (6, 2))
+    assert nav.grid.version > version and not free(nav.source.wolf_grid, (6, 2))
     assert nav.grid.learned.sum() == 1  # the evidence is kept across the rebuild
 
 
@@ -212,8 +212,8 @@ def test_normal_elevators_come_before_secret_ones(tmp_path):
     rows = ("##########", "#>.....S##", "#......###", "#....@S###", "##########")
     with engine_on(tmp_path, rows, legend="  @: floor secret") as engine:
         d = engine.reset(0).detail
-    nav = WolfNavigator.from_detail(d, UNITS)
-    assert [(t.label, t.payload.switch, t.payload.secret) for t in nav.exit_targets] == [
+    nav = wolf_navigator(d, UNITS)
+    assert [(t.label, t.payload.switch, t.payload.secret) for t in nav.source.exit_targets] == [
         ("the elevator", (7, 1), False), ("the secret elevator", (6, 3), True)]
     assert nav.plan(d.player.x, d.player.y, d.player.angle_deg).target_label == "the elevator"
 
@@ -226,5 +226,5 @@ def test_an_exit_tile_is_walked_onto_and_ends_the_episode(tmp_path):
     rows = ("########", "#>...X.#", "########")
     run = run_on(tmp_path / "data", rows)
     nav = run.extras["navigator"]
-    assert [(t.label, t.key[1]) for t in nav.exit_targets] == [("the exit", (5, 1))]
+    assert [(t.label, t.key[1]) for t in nav.source.exit_targets] == [("the exit", (5, 1))]
     assert run.play()["outcome"] == Outcome.EXIT_REACHED.value

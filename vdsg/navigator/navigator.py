@@ -1,37 +1,29 @@
-"""The navigator facade: what the runtime calls once per decision to get a Plan.
+"""The navigator: what the runtime calls once per decision to get a Plan, for any engine.
 
-It composes the map's own geometry (WAD → doors/keys/exits → grid), the live sector heights,
-the route cache and target priority, exploration, USE, and the pickup give-up memory. Positions
-are DOOM map units; angles are degrees counter-clockwise from east, as ViZDoom reports them.
+It composes a level's `MapSource` (the engine's grid, targets, look-ahead and USE) with the
+engine-neutral route cache and target priority (route.py: a wanted pickup, the exit, a key the
+exit needs, the nearest unvisited cell, coverage laps), exploration and the pickup give-up memory.
+Positions are in the engine's own length unit; angles degrees counter-clockwise from east.
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Hashable, Iterable, Sequence
+from typing import Any, Hashable, Iterable, Sequence
 
 import numpy as np
 
-from vdsg.errors import EngineError, WadError
-from vdsg.doom.ahead import Ahead, look_ahead
 from vdsg.navigator.coverage import Coverage
-from vdsg.doom.grid import DoomGrid, doom_body
-from vdsg.doom.doors import Features, StandPlace, analyse, key_colour
 from vdsg.navigator.explore import Explorer
 from vdsg.navigator.geometry import angle_difference_deg
-from vdsg.navigator.grid import KEY_BITS, Body, Cell, key_mask
+from vdsg.navigator.grid import Cell
+from vdsg.navigator.mapsource import MapSource
 from vdsg.navigator.pickups import GiveUp, GiveUpMemory, Pickup
 from vdsg.navigator.route import Choice, Router, Target, choose, cost_to_length, keys_the_exit_needs
-from vdsg.doom.sentences import describe, locked_door_near
-from vdsg.doom.targets import exit_targets, key_targets, pickup_target
-from vdsg.doom.use import UseButton
-from vdsg.doom.wad import DoomMap, load_map
+from vdsg.navigator.sentences import describe
 
-HORIZON_CELLS = 48  # path cells extracted per decision (768 map units: beyond any straight line)
-VISIT_RADIUS_CELLS = 4  # the visited disc around the pilot
-HEIGHTS_EVERY = 4  # decisions between two looks at the live sector heights
-START_SEARCH_CELLS = 2  # how far (cells) to look for another start cell when the pilot's fails
+HORIZON_CELLS = 48  # path cells extracted per decision (beyond any straight line on either engine's grid)
 
 
 @dataclass(frozen=True)
@@ -42,14 +34,14 @@ class Plan:
     target_kind: "pickup", "exit", "key", "unvisited", "coverage", "door", "lift" or "none"
       ("door"/"lift": the route's next step is opening a door or calling/boarding/riding a lift).
     reason: the sentence for the console (notes first, e.g. "picked up the blue key; ...").
-    use_now: press USE this decision (facing a closed door, an exit or lift switch in range);
-      never two decisions running, as DOOM's USE acts on the press.
-    wait: hold position (riding a lift, or a lift is on its way); brake if still moving.
-    distance: map units along the route to the target (inf when there is no route).
+    use_now: press USE this decision (the map source decides: facing a door, a switch in range);
+      never two decisions running, as USE acts on the press.
+    wait: hold position (riding a lift, a lift on its way, a door opening); brake if still moving.
+    distance: length units along the route to the target (inf when there is no route).
     heading_error_deg: turn this much counter-clockwise (negative: clockwise) to face the waypoint.
-    waypoint_distance: straight-line map units from the pose to the waypoint.
+    waypoint_distance: straight-line length units from the pose to the waypoint.
     target / target_label / target_id: the target's point, its words, and a stable id (the
-      pickup's id, the key colour, the exit's linedef index, the coverage lap when exploring).
+      pickup's id, the key's name, the exit's own identity, the coverage lap when exploring).
     path: the cell centres of the route ahead (up to HORIZON_CELLS), for drawing.
     cell: the grid cell planned from; decision: the navigator's decision count.
     notes: what happened at this decision (a key picked up, a pickup given up, blocks forgotten).
@@ -76,90 +68,77 @@ class Plan:
 
 @dataclass(frozen=True)
 class ExitCheck:
-    """The exits found in the WAD, checked from the player 1 start."""
+    """The level's exits, checked from the player's start."""
 
-    exits: tuple[int, ...]  # exit linedef indices
-    stand: tuple[StandPlace, ...]  # where to stand (and face) for each routable exit
+    exits: tuple[Hashable, ...]  # the exits' own identities (the map source's exit_ids)
+    stand: tuple[Any, ...]  # where to stand (and face) for each routable exit
     reachable_without_keys: bool
-    reachable_with_map_keys: bool  # with every key placed on the map at this skill
+    reachable_with_map_keys: bool  # with every key placed on the map
     keys_on_map: tuple[str, ...]
 
 
 class Navigator:
-    """Routes for one map and one episode (call `reset` between episodes)."""
+    """Routes for one level and one episode (call `reset` between episodes).
 
-    def __init__(self, doom_map: DoomMap, skill: int = 3, body: Body | None = None):
-        self.map = doom_map
-        self.skill = skill
-        self.body = body or doom_body()
-        self.features: Features = analyse(doom_map, skill)
-        self.doom_grid = DoomGrid(doom_map, self.features, self.body, skill)
-        self.grid = self.doom_grid.grid
+    Per decision: `update(detail)` with the observation's engine detail, then `plan(x, y, angle)`.
+    """
+
+    def __init__(self, source: MapSource) -> None:
+        self.source = source
+        self.body = source.body
+        self.grid = source.grid
         self.router = Router(self.grid)
-        self.exit_targets = exit_targets(self.doom_grid, self.features)
-        self.key_targets = key_targets(self.doom_grid, self.features)
-        self.spawn = doom_map.player_start(1)
         self.exit_check = self._check_exits()
         self.reset()
 
-    @classmethod
-    def from_wad(cls, iwad: str, map_name: str, pwads: Sequence[str] = (), skill: int = 3,
-                 body: Body | None = None) -> "Navigator":
-        """Read the map from the IWAD (and PWADs, later ones overriding) and build its navigator."""
-        if not 1 <= int(skill) <= 5:
-            raise EngineError(f"skill `{skill}` is not between 1 and 5")
-        return cls(load_map(iwad, map_name, pwads), int(skill), body)
-
-    def reset(self) -> None:
-        """Forget the episode: keys, visits, learned blocks, give-ups, live heights, USE state."""
+    def reset(self, detail: Any = None) -> None:
+        """Forget the episode: keys, visits, learned blocks, give-ups, the source's live state;
+        then take `detail` (the new episode's first observation) when given."""
         self.decision = 0
         self.keys_held_set: set[str] = set()
         self._new_keys: list[str] = []
-        self.coverage = Coverage(self.grid, VISIT_RADIUS_CELLS * self.grid.cell)
+        self.coverage = Coverage(self.grid, self.source.visit_radius)
         self.explorer = Explorer(self.grid, self.router, self.coverage)
         self.memory = GiveUpMemory(beside_distance=self.body.radius * 2 + self.body.pickup_reach)
-        self.use = UseButton(self.doom_grid, self.features)
         self._last_path: list[int] = []
         self._last_start: int | None = None
         if self.grid.learned.any():
             self.grid.learned[:] = False
             self.grid.touch()
-        self.update_heights((s.index, s.floor, s.ceiling) for s in self.map.sectors)
+        self.source.reset()
+        if detail is not None:
+            self.update(detail)
 
     # ----- what the runtime tells the navigator ------------------------------------------------
+
+    def update(self, detail: Any) -> None:
+        """The observation's engine detail (live heights, doors, keys: the source reads its own)."""
+        observed = self.source.observe(detail, self.decision)
+        if observed.reshaped:
+            self.explorer.forget()
+        for key in observed.keys:
+            self.key_taken(key)
 
     @property
     def keys_held(self) -> frozenset[str]:
         return frozenset(self.keys_held_set)
 
-    def key_taken(self, colour_or_name) -> None:
-        """The runtime inferred a key picked up (a colour, or a ViZDoom key class name)."""
-        colour = key_colour(colour_or_name)
-        if colour is None:
-            raise WadError(f"`{colour_or_name}` is not a key colour or key name")
-        if colour not in self.keys_held_set:
-            self.keys_held_set.add(colour)
-            self._new_keys.append(colour)
-
-    @property
-    def wants_heights(self) -> bool:
-        """Whether the live sector heights should be passed in before this decision's plan."""
-        return self.decision % HEIGHTS_EVERY == 0
-
-    def update_heights(self, sector_heights: Iterable[tuple[int, float, float]]) -> bool:
-        """Live (sector index, floor, ceiling) triples (ViZDoom: `state.sectors` id, floor_height,
-        ceiling_height); True when any height moved since the last look."""
-        return self.doom_grid.update_heights(sector_heights)
+    def key_taken(self, key) -> None:
+        """The runtime inferred a key picked up (any name the map source's `key_name` accepts)."""
+        name = self.source.key_name(key)
+        if name not in self.keys_held_set:
+            self.keys_held_set.add(name)
+            self._new_keys.append(name)
 
     def learn_blocked(self, cells_or_points: Iterable) -> list[Cell]:
-        """Block cells (Cell values, or (x, y) map points) the pilot could not get into.
+        """Block cells (Cell values, or (x, y) points) the pilot could not get into.
 
         Door and lift cells are never blocked, nor the cell planned from; the cells returned are
         the ones newly blocked. Cached routes are repaired, not searched again.
         """
         cells = []
         for item in cells_or_points:
-            cell = item if isinstance(item, Cell) else self.grid.cell_of(float(item[0]), float(item[1]))
+            cell = item if isinstance(item, Cell) else self.source.cell_of(float(item[0]), float(item[1]))
             if cell is not None:
                 cells.append(cell)
         if self._last_start is not None:
@@ -191,12 +170,14 @@ class Navigator:
         self.decision += 1
         notes = [f"picked up the {c} key" for c in self._new_keys]
         self._new_keys = []
-        keys = key_mask(self.keys_held_set)
+        keys = self.source.key_bits(self.keys_held_set)
+        angle = self.source.heading(angle_deg)
         starts = self._start_cells(x, y, keys)
         if not starts:
-            return self._nowhere(x, y, angle_deg, notes, "off the map: no open cell near the pilot")
-        here = self.grid.cell_of(x, y)
-        self.coverage.visit(here.ix, here.iy)
+            return self._nowhere(x, y, angle, notes, "off the map: no open cell near the pilot")
+        here = self.source.cell_of(x, y)
+        if here is not None:
+            self.coverage.visit(here.ix, here.iy)
         given_up: list[GiveUp] = []
         start, choice = self._choose_from(starts, keys, wanted, given_up)
         if choice is None and self.grid.learned.any():
@@ -214,8 +195,8 @@ class Navigator:
         self._last_start = start
         notes += [g.reason for g in given_up]
         if choice is None:
-            return self._nowhere(x, y, angle_deg, notes, "nowhere left to go", given_up)
-        return self._plan_along(choice, start, x, y, angle_deg, keys, notes, given_up)
+            return self._nowhere(x, y, angle, notes, "nowhere left to go", given_up)
+        return self._plan_along(choice, start, x, y, angle, keys, notes, given_up)
 
     def _choose_from(self, starts: list[int], keys: int, wanted, given_up: list[GiveUp]):
         """The first start cell (the pilot's own first) from which some target is routable, and
@@ -229,48 +210,53 @@ class Navigator:
         return starts[0], None
 
     def _choose(self, start: int, keys: int, wanted) -> tuple[Choice | None, list[Target]]:
-        pickups = [pickup_target(self.doom_grid, p) for p in self.memory.filter(wanted)]
+        source = self.source
+        pickups = [source.pickup_target(p) for p in self.memory.filter(wanted)]
+        exits = source.exit_targets
         needed = []
-        if self.exit_targets and not any(self.router.route(t, start, keys) for t in self.exit_targets):
-            available = {c: KEY_BITS[c] for c in self.key_targets}
-            for colour in keys_the_exit_needs(self.router, start, keys, self.exit_targets, available):
-                needed.append(self.key_targets[colour])
-        return choose(self.router, start, keys, pickups, self.exit_targets, needed,
+        if exits and not any(self.router.route(t, start, keys) for t in exits):
+            available = {name: source.key_bits((name,)) for name in source.key_targets}
+            for name in keys_the_exit_needs(self.router, start, keys, exits, available):
+                needed.append(source.key_targets[name])
+        return choose(self.router, start, keys, pickups, exits, needed,
                       lambda: self.explorer.choose(start, keys, self.decision))
 
-    def _plan_along(self, choice: Choice, start, x, y, angle_deg, keys, notes, given_up) -> Plan:
+    def _plan_along(self, choice: Choice, start: int, x, y, angle, keys, notes, given_up) -> Plan:
+        source = self.source
         target, route = choice.target, choice.route
-        path = self.router.path(route, start, HORIZON_CELLS)
-        if path and path[0] != start:  # a fixed route picked up a few cells off the pilot
-            path = [start] + path[:HORIZON_CELLS - 1]
+        whole = self.router.path(route, start, source.route_cells or HORIZON_CELLS)
+        if whole and whole[0] != start:  # a fixed route picked up a cell or so off the pilot
+            whole = [start] + whole
+        path = whole[:HORIZON_CELLS]
         self._last_path = path
-        ahead = look_ahead(self.doom_grid, self.features, self.grid.passable_edges(keys), path, (x, y))
-        if route.cost(start) == 0 or (ahead.mode == "walk" and ahead.index == len(path) - 1
-                                       and target.kind == "pickup" and route.cost(path[-1]) == 0):
+        ahead = source.look_ahead(self.grid.passable_edges(keys), path, x, y, angle)
+        if route.cost(start) == 0 or (source.arrive_in_line and ahead.mode == "walk"
+                                       and ahead.index == len(path) - 1 and target.kind == "pickup"
+                                       and route.cost(path[-1]) == 0):
             # At the target (or a pickup in a straight line): look at the switch, step on the item.
-            ahead = Ahead(target.aim or target.point, len(path) - 1, "arrive", False)
-        distance = cost_to_length(route.cost(start), self.grid.cell)
+            ahead = source.arrive(target.aim or target.point, len(path) - 1)
+        distance = cost_to_length(source.walked_cost(route.cost(start), whole), self.grid.cell)
         distance += math.hypot(*np.subtract(self.grid.centre(start), (x, y)))
-        kind, reason = describe(target, ahead, self.body.metres(distance), x, y, self.coverage.lap,
-                                bool(self.exit_targets))
-        locked = locked_door_near(self.doom_grid, self.features, x, y, keys)
+        kind, reason = describe(target, ahead, source.way(ahead), self.body.metres(distance), x, y,
+                                self.coverage.lap, bool(source.exit_targets))
+        locked = source.locked_door_near(x, y, keys)
         if locked:
             reason = f"{locked}; {reason}"
-        use = self.use.decide(x, y, angle_deg, self.keys_held)
+        use = source.use_now(x, y, angle, self.keys_held, ahead)
         return self._make_plan(ahead.waypoint, kind, reason, use, ahead.wait, distance, x, y,
-                               angle_deg, target, path, start, notes, given_up)
+                               angle, target, path, start, notes, given_up)
 
     # ----- helpers -----------------------------------------------------------------------------
 
     def _start_cells(self, x: float, y: float, keys: int) -> list[int]:
         """Open cells to plan from, nearest first: the pilot's own cell if open, then the open
-        cells within START_SEARCH_CELLS (the body near a wall or a ledge edge can stand where a
-        cell centre could not)."""
-        cell = self.grid.cell_of(x, y)
+        cells within the source's start_search_cells (the body near a wall or a ledge edge can
+        stand where a cell centre could not)."""
+        cell = self.source.cell_of(x, y)
         if cell is None:
             return []
         open_cells = self.grid.open_cells(keys)
-        r = START_SEARCH_CELLS
+        r = self.source.start_search_cells
         found = []
         for dy in range(-r, r + 1):
             for dx in range(-r, r + 1):
@@ -281,28 +267,27 @@ class Navigator:
         return [flat for _, flat in sorted(found)]
 
     def _check_exits(self) -> ExitCheck:
-        starts = self._start_cells(self.spawn.x, self.spawn.y, 0)
-        colours = tuple(sorted(self.key_targets))
+        source = self.source
+        starts = self._start_cells(*source.spawn, 0)
 
         def reachable(keys: int) -> bool:
             return bool(starts) and any(self.router.route(t, starts[0], keys) is not None
-                                        for t in self.exit_targets)
-        return ExitCheck(tuple(ex.line for ex in self.features.exits),
-                         tuple(t.payload for t in self.exit_targets), reachable(0),
-                         reachable(key_mask(colours)), colours)
+                                        for t in source.exit_targets)
+        return ExitCheck(source.exit_ids, tuple(t.payload for t in source.exit_targets), reachable(0),
+                         reachable(source.key_bits(source.keys_on_map)), source.keys_on_map)
 
-    def _nowhere(self, x, y, angle_deg, notes, reason, given_up=()) -> Plan:
+    def _nowhere(self, x, y, angle, notes, reason, given_up=()) -> Plan:
         self._last_path = []
-        return Plan(None, "none", "; ".join([*notes, reason]),
-                    self.use.decide(x, y, angle_deg, self.keys_held), False, math.inf, 0.0, 0.0,
-                    None, "", None, (), self.grid.cell_of(x, y), self.decision, tuple(notes),
+        use = self.source.use_now(x, y, angle, self.keys_held, None)
+        return Plan(None, "none", "; ".join([*notes, reason]), use, False, math.inf, 0.0, 0.0,
+                    None, "", None, (), self.source.cell_of(x, y), self.decision, tuple(notes),
                     tuple(given_up))
 
-    def _make_plan(self, waypoint, kind, reason, use, wait, distance, x, y, angle_deg, target, path,
+    def _make_plan(self, waypoint, kind, reason, use, wait, distance, x, y, angle, target, path,
                    start, notes, given_up) -> Plan:
         wx, wy = waypoint
         heading = math.degrees(math.atan2(wy - y, wx - x))
-        error = angle_difference_deg(heading, angle_deg) if (wx, wy) != (x, y) else 0.0
+        error = angle_difference_deg(heading, angle) if (wx, wy) != (x, y) else 0.0
         return Plan((float(wx), float(wy)), kind, "; ".join([*notes, reason]), use, wait,
                     float(distance), float(error), float(math.hypot(wx - x, wy - y)), target.point,
                     target.label, _target_id(target), tuple(self.grid.centre(c) for c in path),
@@ -315,3 +300,18 @@ def _target_id(target: Target) -> Hashable:
     if target.kind == "key":
         return target.payload.colour
     return target.key[1]
+
+
+def navigator_header(nav: Navigator, exits: list, **engine_fields) -> dict:
+    """The record header's account of the navigator: its grid, the exits (as the engine words
+    them), the keys on the map, the engine's own fields, and whether the exit is reachable."""
+    check = nav.exit_check
+    return {
+        "grid_cells": [int(nav.grid.nx), int(nav.grid.ny)],
+        "cell": nav.grid.cell,
+        "exits": exits,
+        "keys_on_map": list(check.keys_on_map),
+        **engine_fields,
+        "exit_reachable_without_keys": check.reachable_without_keys,
+        "exit_reachable_with_map_keys": check.reachable_with_map_keys,
+    }

@@ -1,0 +1,134 @@
+"""DOOM's map source for the navigator: the WAD's own geometry and the live sector heights.
+
+It composes the map (WAD → doors/keys/exits → grid), the look-ahead through doors and lifts, USE
+on switches and doors, and the targets, behind the engine-neutral `MapSource` protocol
+(vdsg/navigator/mapsource.py). Positions are DOOM map units; angles are degrees counter-clockwise
+from east, as ViZDoom reports them.
+"""
+
+from __future__ import annotations
+
+from typing import Iterable, Sequence
+
+from vdsg.doom.ahead import Ahead, look_ahead
+from vdsg.doom.doors import Features, analyse, key_colour
+from vdsg.doom.grid import DoomGrid, doom_body
+from vdsg.doom.sentences import locked_door_near, way
+from vdsg.doom.targets import exit_targets, key_targets, pickup_target
+from vdsg.doom.use import UseButton
+from vdsg.doom.wad import DoomMap, load_map
+from vdsg.errors import EngineError, WadError
+from vdsg.navigator.grid import Body, Cell, key_mask
+from vdsg.navigator.mapsource import Observed
+from vdsg.navigator.navigator import Navigator
+from vdsg.navigator.pickups import Pickup
+from vdsg.navigator.route import Target
+
+VISIT_RADIUS_CELLS = 4  # the visited disc around the pilot
+HEIGHTS_EVERY = 4  # decisions between two looks at the live sector heights
+START_SEARCH_CELLS = 2  # how far (cells) to look for another start cell when the pilot's fails
+NOTHING_NEW = Observed()
+
+
+class DoomMapSource:
+    """One DOOM map at one skill, as the navigator plans over it."""
+
+    start_search_cells = START_SEARCH_CELLS
+    route_cells = None  # the route's cost is its length: no cells to read
+    arrive_in_line = True  # a pickup in a straight walkable line is stepped on, not routed to
+
+    def __init__(self, doom_map: DoomMap, skill: int = 3, body: Body | None = None) -> None:
+        self.map = doom_map
+        self.skill = skill
+        self.body = body or doom_body()
+        self.features: Features = analyse(doom_map, skill)
+        self.doom_grid = DoomGrid(doom_map, self.features, self.body, skill)
+        self.grid = self.doom_grid.grid
+        self.exit_targets: list[Target] = exit_targets(self.doom_grid, self.features)
+        self.key_targets: dict[str, Target] = key_targets(self.doom_grid, self.features)
+        self.keys_on_map = tuple(sorted(self.key_targets))
+        self.exit_ids = tuple(ex.line for ex in self.features.exits)
+        start = doom_map.player_start(1)
+        self.spawn = (start.x, start.y)
+        self.visit_radius = VISIT_RADIUS_CELLS * self.grid.cell
+        self.use = UseButton(self.doom_grid, self.features)
+
+    @classmethod
+    def from_wad(cls, iwad: str, map_name: str, pwads: Sequence[str] = (), skill: int = 3,
+                 body: Body | None = None) -> "DoomMapSource":
+        """Read the map from the IWAD (and PWADs, later ones overriding)."""
+        if not 1 <= int(skill) <= 5:
+            raise EngineError(f"skill `{skill}` is not between 1 and 5")
+        return cls(load_map(iwad, map_name, pwads), int(skill), body)
+
+    # ----- the episode and its observations ----------------------------------------------------
+
+    def reset(self) -> None:
+        """A fresh USE state and the map's own sector heights."""
+        self.use = UseButton(self.doom_grid, self.features)
+        self.update_heights((s.index, s.floor, s.ceiling) for s in self.map.sectors)
+
+    def observe(self, detail, decision: int) -> Observed:
+        """The live sector heights of DoomDetail, looked at every HEIGHTS_EVERY decisions."""
+        if detail is not None:
+            self.observe_heights(detail.sector_heights, decision)
+        return NOTHING_NEW
+
+    def observe_heights(self, sector_heights: Iterable[tuple[int, float, float]], decision: int) -> bool:
+        """`update_heights` when decision `decision` is one to look at them; True when any moved."""
+        return decision % HEIGHTS_EVERY == 0 and self.update_heights(sector_heights)
+
+    def update_heights(self, sector_heights: Iterable[tuple[int, float, float]]) -> bool:
+        """Live (sector index, floor, ceiling) triples (ViZDoom: `state.sectors` id, floor_height,
+        ceiling_height); True when any height moved since the last look."""
+        return self.doom_grid.update_heights(sector_heights)
+
+    # ----- what the plan loop asks -------------------------------------------------------------
+
+    def key_name(self, key) -> str:
+        """A key colour, or a ViZDoom key class name or editor number, as its colour."""
+        colour = key_colour(key)
+        if colour is None:
+            raise WadError(f"`{key}` is not a key colour or key name")
+        return colour
+
+    def key_bits(self, keys: Iterable[str]) -> int:
+        return key_mask(keys)
+
+    def cell_of(self, x: float, y: float) -> Cell | None:
+        return self.grid.cell_of(x, y)
+
+    def heading(self, angle_deg: float) -> float:
+        return angle_deg
+
+    def pickup_target(self, pickup: Pickup) -> Target:
+        return pickup_target(self.doom_grid, pickup)
+
+    def look_ahead(self, edges, path: list[int], x: float, y: float, angle_deg: float) -> Ahead:
+        return look_ahead(self.doom_grid, self.features, edges, path, (x, y))
+
+    def arrive(self, point: tuple[float, float], index: int) -> Ahead:
+        return Ahead(point, index, "arrive", False)
+
+    def walked_cost(self, cost: float, path: Sequence[int]) -> float:
+        return cost
+
+    def way(self, ahead: Ahead) -> tuple[str, str] | None:
+        return way(ahead)
+
+    def locked_door_near(self, x: float, y: float, keys: int) -> str | None:
+        return locked_door_near(self.doom_grid, self.features, x, y, keys)
+
+    def use_now(self, x: float, y: float, angle_deg: float, keys_held: frozenset[str], ahead) -> bool:
+        return self.use.decide(x, y, angle_deg, keys_held)
+
+
+def doom_navigator(doom_map: DoomMap, skill: int = 3, body: Body | None = None) -> Navigator:
+    """The navigator of one DOOM map."""
+    return Navigator(DoomMapSource(doom_map, skill, body))
+
+
+def navigator_from_wad(iwad: str, map_name: str, pwads: Sequence[str] = (), skill: int = 3,
+                       body: Body | None = None) -> Navigator:
+    """The navigator of a map read from the IWAD (and PWADs, later ones overriding)."""
+    return Navigator(DoomMapSource.from_wad(iwad, map_name, pwads, skill, body))
