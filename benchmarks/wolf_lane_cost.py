@@ -4,7 +4,7 @@ Usage: .venv/bin/python benchmarks/wolf_lane_cost.py [--map N] [--seeds N]
 
 Plays the seeds one after another in this process (the same runs `vdsg play` builds), timing with
 perf_counter the lane's situation report (WolfLaneSituation.report: navigator update + facts), the
-router's steer (WolfRouter.steer: one plan), and the referee's whole decision (engine step
+router's steer (NavigatorRouter.steer: one plan), and the referee's whole decision (engine step
 excluded). Prints the median and the 95th percentile in milliseconds.
 """
 
@@ -16,7 +16,8 @@ import statistics
 import time
 
 from vdsg.console import Console
-from vdsg.wolf.lane import WolfLaneSituation, WolfRouter
+from vdsg.navigator.steering import NavigatorRouter
+from vdsg.wolf.lane import WolfLaneSituation
 from vdsg.referee import Referee
 from vdsg.session import RunConfig, build_run
 
@@ -47,7 +48,7 @@ def main() -> None:
     args = parser.parse_args()
     report, steer, decide = [], [], []
     timed(WolfLaneSituation, "report", report)
-    timed(WolfRouter, "steer", steer)
+    timed(NavigatorRouter, "steer", steer)
     timed(Referee, "_decide", decide)
     for seed in range(1, args.seeds + 1):
         run = build_run(RunConfig(engine="wolf", map=args.map, seed=seed), record_path=None,
