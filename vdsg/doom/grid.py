@@ -167,6 +167,7 @@ class DoomGrid:
         self.inc_sector = pair % self.sector_count
         # Entries are sorted by cell: segment starts for reduceat.
         self.inc_cells, self.inc_starts = np.unique(self.inc_cell, return_index=True)
+        self.inc_ends = np.append(self.inc_starts[1:], self.inc_cell.size)
 
     def _mark_features(self) -> None:
         grid, features = self.grid, self.features
@@ -218,19 +219,41 @@ class DoomGrid:
     def _lift_floors(self, lifted: np.ndarray) -> np.ndarray:
         return np.where(self.lift_sector, lifted, self.floors)
 
-    def _cell_heights(self) -> dict[str, np.ndarray]:
+    def _sector_heights(self) -> dict[str, tuple[np.ndarray, bool]]:
+        """Per height kind, the per-sector value a cell takes the max (True) or min (False) of."""
         return {
-            "live": self._cell_extreme(self.floors, True),
-            "low": self._cell_extreme(self._lift_floors(self.lift_low), True),
-            "high": self._cell_extreme(self._lift_floors(self.lift_high), True),
-            "plan_ceiling": self._cell_extreme(self._plan_ceilings(), False),
-            "live_ceiling": self._cell_extreme(self.ceilings, False),
+            "live": (self.floors, True),
+            "low": (self._lift_floors(self.lift_low), True),
+            "high": (self._lift_floors(self.lift_high), True),
+            "plan_ceiling": (self._plan_ceilings(), False),
+            "live_ceiling": (self.ceilings, False),
         }
 
+    def _cell_heights(self) -> dict[str, np.ndarray]:
+        return {name: self._cell_extreme(values, highest)
+                for name, (values, highest) in self._sector_heights().items()}
+
+    def _cell_heights_at(self, cells: np.ndarray) -> None:
+        """Recompute the per-cell heights of `cells` only (sorted flat cells that touch a sector):
+        a cell's heights are functions of the sectors it touches alone, so the others stand."""
+        at = np.searchsorted(self.inc_cells, cells)
+        starts, lengths = self.inc_starts[at], self.inc_ends[at] - self.inc_starts[at]
+        segments = np.cumsum(lengths) - lengths  # where each cell's entries start in `entries`
+        entries = np.repeat(starts - segments, lengths) + np.arange(int(lengths.sum()))
+        sectors = self.inc_sector[entries]
+        for name, (values, highest) in self._sector_heights().items():
+            reduce = np.maximum.reduceat if highest else np.minimum.reduceat
+            self._heights[name][cells] = reduce(values[sectors], segments)
+
     def _derive(self, flat: np.ndarray) -> bool:
-        """Recompute the edges leaving the given cells; True when any changed."""
-        heights = self._cell_heights()
-        self._heights = heights
+        """Recompute every cell's heights and the edges leaving the given cells; True when any
+        edge changed."""
+        self._heights = self._cell_heights()
+        return self._derive_edges(flat)
+
+    def _derive_edges(self, flat: np.ndarray) -> bool:
+        """Recompute the edges leaving the given cells from the heights as they stand."""
+        heights = self._heights
         edges, costs = self._edges_from(flat, heights)
         rows, cols = flat // self.grid.nx, flat % self.grid.nx
         return self.grid.replace_edges(rows, cols, edges, costs)
@@ -284,10 +307,11 @@ class DoomGrid:
         changed (a door or a lift moving does not change the plan, a floor rising into a wall does).
         """
         floors, ceilings = self.floors.copy(), self.ceilings.copy()
-        for sector, floor, ceiling in sector_heights:
-            if 0 <= int(sector) < self.sector_count:
-                floors[int(sector)] = float(floor)
-                ceilings[int(sector)] = float(ceiling)
+        live = np.array([(s, f, c) for s, f, c in sector_heights], dtype=np.float64).reshape(-1, 3)
+        index = live[:, 0].astype(np.int64)
+        known = (index >= 0) & (index < self.sector_count)
+        floors[index[known]] = live[known, 1]
+        ceilings[index[known]] = live[known, 2]
         changed = (floors != self.floors) | (ceilings != self.ceilings)
         self.previous_ceilings, self.previous_floors = self.ceilings, self.floors
         self.height_looks += 1
@@ -297,9 +321,10 @@ class DoomGrid:
         self._signature = self._height_signature()
         touched = np.unique(self.inc_cell[changed[self.inc_sector]])
         if touched.size:
+            self._cell_heights_at(touched)
             around = np.unique((touched[None, :] - self.grid.offsets[:, None]).reshape(-1))
             around = around[(around >= 0) & (around < self.grid.size)]
-            self._derive(np.union1d(touched, around))
+            self._derive_edges(np.union1d(touched, around))
         return True
 
     @property
