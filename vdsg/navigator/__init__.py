@@ -6,6 +6,9 @@ package implements on these parts (vdsg/doom/mapsource.py, vdsg/wolf/mapsource.p
 """
 
 from vdsg.navigator.grid import Body, Cell, Grid
+from vdsg.navigator.mapsource import MapSource, Observed
+from vdsg.navigator.navigator import ExitCheck, Navigator, Plan
 from vdsg.navigator.pickups import GiveUp, GiveUpMemory, Pickup
 
-__all__ = ["Body", "Cell", "GiveUp", "GiveUpMemory", "Grid", "Pickup"]
+__all__ = ["Body", "Cell", "ExitCheck", "GiveUp", "GiveUpMemory", "Grid", "MapSource", "Navigator", "Observed",
+           "Pickup", "Plan"]

@@ -10,7 +10,7 @@ vdsg/wolf/mapsource.py).
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any, Hashable, Iterable, Protocol, Sequence
+from typing import Any, Hashable, Iterable, Protocol, Sequence, runtime_checkable
 
 from vdsg.navigator.grid import Body, Cell, Grid
 from vdsg.navigator.pickups import Pickup
@@ -42,12 +42,13 @@ class Observed:
     keys: tuple[str, ...] = ()
 
 
+@runtime_checkable
 class MapSource(Protocol):
     """One level of one engine, as the navigator plans over it.
 
-    The grid, the body and the targets are read afresh at every plan (an observation may rebuild
-    them). `reset` and `observe` are the only calls that change the source's state besides `use_now`
-    and `look_ahead`, which may count what they decided.
+    The targets are read afresh at every plan (an observation may rebuild them); the grid object
+    is the same for the source's life (a rebuild changes it in place and bumps its version).
+    `reset`, `observe` and `use_now` (which remembers its last press) change the source's state.
     """
 
     grid: Grid

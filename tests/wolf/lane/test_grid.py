@@ -228,3 +228,13 @@ def test_an_exit_tile_is_walked_onto_and_ends_the_episode(tmp_path):
     nav = run.extras["navigator"]
     assert [(t.label, t.key[1]) for t in nav.source.exit_targets] == [("the exit", (5, 1))]
     assert run.play()["outcome"] == Outcome.EXIT_REACHED.value
+
+
+def test_both_engines_map_sources_are_map_sources(rooms):
+    from tests.navigator.synthetic import Room, build_map
+    from vdsg.doom.mapsource import DoomMapSource
+    from vdsg.navigator.mapsource import MapSource
+    from vdsg.wolf.mapsource import WolfMapSource
+
+    assert isinstance(WolfMapSource(rooms, wolf_body(UNITS)), MapSource)
+    assert isinstance(DoomMapSource(build_map([Room(0, 0, 256, 256)], start=(48, 48))), MapSource)
