@@ -115,6 +115,9 @@ def main() -> int:
         print(summary("plan() to the exit", first_of[0][1:]))
         print(summary("plan() exploring", first_of[1][1:]))
         print(summary("first plan() of each walk", [first_of[0][0], first_of[1][0]]))
+    moved = to_exit.heights_cpu_ms + exploring.heights_cpu_ms
+    print("-- the live sector heights re-derived, at the looks where some height had moved (CPU clock)")
+    print(summary("heights update that moved", moved))
     walked = to_exit.positions + exploring.positions
     wall, cpu = replans_after_a_block(nav, to_exit.positions, args.cold)
     print("-- replanning to the exit after the stuck rule blocks two cells ahead (field repaired)")

@@ -30,6 +30,7 @@ class FollowResult:
     stuck_points: list[tuple[float, float]] = field(default_factory=list)
     plan_ms: list[float] = field(default_factory=list)  # wall-clock time of each plan()
     plan_cpu_ms: list[float] = field(default_factory=list)  # this thread's CPU time of each plan()
+    heights_cpu_ms: list[float] = field(default_factory=list)  # CPU time of each look at the live heights
 
 
 def embedded_iwad() -> str:
@@ -79,7 +80,10 @@ def follow(nav: Navigator, game, decisions: int, stop_at_exit: bool = True) -> F
             break
         state = game.get_state()
         x, y, angle = (float(v) for v in state.game_variables)
-        nav.source.observe_heights(((s.id, s.floor_height, s.ceiling_height) for s in state.sectors), nav.decision)
+        c0 = time.thread_time()
+        if nav.source.observe_heights(((s.id, s.floor_height, s.ceiling_height) for s in state.sectors),
+                                      nav.decision):
+            result.heights_cpu_ms.append((time.thread_time() - c0) * 1000.0)
         t0, c0 = time.perf_counter(), time.thread_time()
         plan = nav.plan(x, y, angle)
         result.plan_ms.append((time.perf_counter() - t0) * 1000.0)
