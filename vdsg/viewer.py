@@ -264,8 +264,9 @@ def _blueprint():
 
 
 def map_walls(navigator) -> list[Segment]:
-    """The DOOM navigator's map lines as (v1, v2, blocks): one-sided or impassable lines block."""
-    return [(ln.v1, ln.v2, (not ln.two_sided) or ln.impassable) for ln in navigator.map.linedefs]
+    """The DOOM navigator's map lines (its map source's WAD geometry) as (v1, v2, blocks): one-sided
+    or impassable lines block."""
+    return [(ln.v1, ln.v2, (not ln.two_sided) or ln.impassable) for ln in navigator.source.map.linedefs]
 
 
 def attach_rerun(run, path: Path) -> RerunLog:
@@ -276,7 +277,7 @@ def attach_rerun(run, path: Path) -> RerunLog:
     way it ends. The returned RerunLog can also be closed by hand (closing twice is harmless).
     """
     navigator = run.extras.get("navigator")
-    walls = map_walls(navigator) if navigator is not None and hasattr(navigator, "map") else ()
+    walls = map_walls(navigator) if navigator is not None and hasattr(navigator.source, "map") else ()
     router = getattr(run.referee.actuator, "router", None)
     log = RerunLog(Path(path), run.engine.units, walls=walls, route=router)
     run.referee.hooks.on_decision.append(log.on_decision)

@@ -28,7 +28,7 @@ def test_a_short_doom_run_records_frames_walls_and_route(tmp_path):
     walls = entities["/map/walls"]
     assert len(walls) == 1 and walls[0]["decision"] is None  # static: drawn once
     drawn = len(walls[0]["LineStrips2D:strips"]) + len(entities["/map/steps"][0]["LineStrips2D:strips"])
-    assert drawn == len(navigator.map.linedefs)
+    assert drawn == len(navigator.source.map.linedefs)
     routes = [s[0] for s in component(entities["/map/route"], "LineStrips2D:strips")]
     assert routes and all(len(route) >= 2 for route in routes)
     health = [v[0] for v in component(entities["/vitals/health"], "Scalars:scalars")]
