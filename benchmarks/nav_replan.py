@@ -25,7 +25,8 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 from tests.navigator.follower import embedded_iwad, follow, make_game  # noqa: E402
-from vdsg.doom.navigator import Navigator  # noqa: E402
+from vdsg.navigator.navigator import Navigator  # noqa: E402
+from vdsg.doom.mapsource import navigator_from_wad  # noqa: E402
 
 
 def machine() -> str:
@@ -87,7 +88,7 @@ def main() -> int:
     parser.add_argument("--cold", type=int, default=200, help="cold replans to time")
     args = parser.parse_args()
     t0 = time.perf_counter()
-    nav = Navigator.from_wad(embedded_iwad(), "E1M1", skill=3)
+    nav = navigator_from_wad(embedded_iwad(), "E1M1", skill=3)
     build_ms = (time.perf_counter() - t0) * 1000.0
     grid = nav.grid
     print(f"machine: {machine()}")
@@ -96,10 +97,10 @@ def main() -> int:
     game = make_game("E1M1", skill=3, seed=1)
     try:
         to_exit = follow(nav, game, 600)
-        exits = nav.exit_targets
-        nav.exit_targets = []  # hide the exit: explore every reachable corner instead
+        exits = nav.source.exit_targets
+        nav.source.exit_targets = []  # hide the exit: explore every reachable corner instead
         exploring = follow(nav, game, args.explore)
-        nav.exit_targets = exits
+        nav.source.exit_targets = exits
     finally:
         game.close()
     print(f"walk to the exit: {to_exit.decisions} decisions, exit reached: {to_exit.exited}")
@@ -114,6 +115,9 @@ def main() -> int:
         print(summary("plan() to the exit", first_of[0][1:]))
         print(summary("plan() exploring", first_of[1][1:]))
         print(summary("first plan() of each walk", [first_of[0][0], first_of[1][0]]))
+    moved = to_exit.heights_cpu_ms + exploring.heights_cpu_ms
+    print("-- the live sector heights re-derived, at the looks where some height had moved (CPU clock)")
+    print(summary("heights update that moved", moved))
     walked = to_exit.positions + exploring.positions
     wall, cpu = replans_after_a_block(nav, to_exit.positions, args.cold)
     print("-- replanning to the exit after the stuck rule blocks two cells ahead (field repaired)")
