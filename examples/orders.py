@@ -18,14 +18,7 @@ from __future__ import annotations
 
 import argparse
 
-from vdsg.actors.rules import RuleActor
-from vdsg.actuator import Actuator
-from vdsg.console import Console
-from vdsg.engines.fake import FAKE_UNITS, FakeEngine, Thing
-from vdsg.intake.desk import Desk
-from vdsg.referee import Referee
-from vdsg.session import RunConfig, build_run
-from vdsg.engines.fake_situation import FakeSituation
+from vdsg import Console, Referee, RunConfig, Thing, build_run
 
 STANDING = "hold fire"
 CANCEL = "cancel hold fire"
@@ -38,20 +31,13 @@ FAKE_WORLD = (
     Thing(2, "health", -50, 40),
 )
 
+
 def build_referee(engine_name: str, timeout_s: float, console: Console):
-    """The referee, its engine, and a closer. DOOM through vdsg.session; the fake engine by hand."""
-    if engine_name == "doom":
-        run = build_run(RunConfig(orders=(STANDING,), timeout_s=timeout_s), record_path=None, console=console)
-        return run.referee, run.play
-    engine = FakeEngine(things=FAKE_WORLD, timeout_tics=int(timeout_s * FAKE_UNITS.tics_per_second))
-    referee = Referee(engine, FakeSituation(engine.units), RuleActor(engine.units), Actuator(engine.units), Desk(),
-                      console=console)
-
-    def play() -> dict:
-        with engine:
-            return referee.run(seed=1, initial_orders=[STANDING])
-
-    return referee, play
+    """The referee and the function that plays its one episode (and closes the engine after it)."""
+    world = FAKE_WORLD if engine_name == "fake" else ()
+    run = build_run(RunConfig(engine=engine_name, orders=(STANDING,), timeout_s=timeout_s, world=world),
+                    console=console)
+    return run.referee, run.play
 
 
 class ScriptedOperator:

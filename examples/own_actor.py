@@ -21,16 +21,7 @@ from __future__ import annotations
 import argparse
 from collections import Counter
 
-from vdsg.actors.base import Actor, Proposal
-from vdsg.actuator import Actuator
-from vdsg.console import Console
-from vdsg.engines.fake import FAKE_UNITS, FakeEngine, Thing
-from vdsg.facts import Facts
-from vdsg.intake.desk import Desk
-from vdsg.referee import Referee
-from vdsg.session import RunConfig, build_run
-from vdsg.engines.fake_situation import FakeSituation
-from vdsg.spec import GOALS, Goal
+from vdsg import GOALS, Actor, Console, Facts, Goal, Proposal, RunConfig, Thing, build_run
 
 ORDER = "hold fire"
 FAKE_WORLD = (
@@ -79,19 +70,12 @@ class Tally:
 
 
 def build(engine_name: str, actor: Actor, timeout_s: float, console: Console):
-    """A Referee around `actor`, and a function that plays one episode with it."""
-    if engine_name == "doom":
-        run = build_run(RunConfig(orders=(ORDER,), timeout_s=timeout_s), record_path=None, console=console)
-        run.referee.actor = actor  # the one seat an actor takes; everything else is the same run
-        return run.referee, run.play
-    engine = FakeEngine(things=FAKE_WORLD, timeout_tics=int(timeout_s * FAKE_UNITS.tics_per_second))
-    referee = Referee(engine, FakeSituation(engine.units), actor, Actuator(engine.units), Desk(), console=console)
-
-    def play() -> dict:
-        with engine:
-            return referee.run(seed=1, initial_orders=[ORDER])
-
-    return referee, play
+    """A Referee around `actor` (the one seat an actor takes; everything else is the usual run), and a
+    function that plays one episode with it."""
+    world = FAKE_WORLD if engine_name == "fake" else ()
+    run = build_run(RunConfig(engine=engine_name, orders=(ORDER,), timeout_s=timeout_s, world=world),
+                    console=console, actor=actor)
+    return run.referee, run.play
 
 
 def main(argv=None) -> int:

@@ -21,17 +21,7 @@ import json
 import tempfile
 from pathlib import Path
 
-from vdsg.actors.rules import RuleActor
-from vdsg.actuator import Actuator
-from vdsg.audit import audit
-from vdsg.console import Console
-from vdsg.engines.fake import FAKE_UNITS, FakeEngine, Thing
-from vdsg.intake.desk import Desk
-from vdsg.record import RecordWriter, default_path
-from vdsg.referee import Referee
-from vdsg.session import RunConfig, build_run
-from vdsg.engines.fake_situation import FakeSituation
-from vdsg.spec import Weapon
+from vdsg import Console, RunConfig, Thing, Weapon, audit, build_run, default_path
 
 ORDERS = ("only use the shotgun",)
 FAKE_WORLD = (
@@ -43,15 +33,10 @@ FAKE_WORLD = (
 
 def play_into(path: Path, engine_name: str, timeout_s: float) -> dict:
     """Play one episode with a record at `path`; return its summary."""
-    console = Console("quiet")
-    if engine_name == "doom":
-        run = build_run(RunConfig(orders=ORDERS, timeout_s=timeout_s), record_path=path, console=console)
-        return run.play()
-    engine = FakeEngine(things=FAKE_WORLD, timeout_tics=int(timeout_s * FAKE_UNITS.tics_per_second))
-    with engine, RecordWriter(path) as record:
-        referee = Referee(engine, FakeSituation(engine.units), RuleActor(engine.units), Actuator(engine.units),
-                          Desk(), record=record, console=console)
-        return referee.run(seed=1, initial_orders=list(ORDERS))
+    world = FAKE_WORLD if engine_name == "fake" else ()
+    run = build_run(RunConfig(engine=engine_name, orders=ORDERS, timeout_s=timeout_s, world=world),
+                    record_path=path, console=Console("quiet"))
+    return run.play()
 
 
 def describe(path: Path) -> None:

@@ -18,9 +18,10 @@ from vdsg.engines.base import Engine
 from vdsg.errors import EngineError
 from vdsg.intake.desk import Desk
 from vdsg.record import RecordWriter
-from vdsg.referee import Referee
+from vdsg.referee import Referee, StageTimer
 
-ENGINES = ("doom", "wolf")
+ENGINES = ("doom", "wolf")  # the games (`vdsg play --engine`)
+BUILDABLE_ENGINES = (*ENGINES, "fake")  # and the scripted fake engine, for tests, examples and the API
 ACTORS = ("rules", "random")
 
 
@@ -40,9 +41,14 @@ class RunConfig:
     visible: bool = False
     navigate: bool = True
     eye: bool = True
+    world: Sequence[Any] = ()  # the fake engine's scripted world: vdsg.engines.fake.Thing, in order
 
     def to_json(self) -> dict[str, Any]:
-        return {k: (list(v) if isinstance(v, tuple) else v) for k, v in asdict(self).items()}
+        """The config as the record's header keeps it (the fake world is written by its lane)."""
+        out = {k: (list(v) if isinstance(v, tuple) else v) for k, v in asdict(self).items() if k != "world"}
+        if self.world:
+            out["world_things"] = len(self.world)
+        return out
 
 
 @dataclass
@@ -81,7 +87,11 @@ def build_engine(cfg: RunConfig) -> Engine:
         from vdsg.wolf.lane import build_wolf_engine
 
         return build_wolf_engine(cfg)
-    raise EngineError(f"engine `{cfg.engine}` is not one of {', '.join(ENGINES)}")
+    if cfg.engine == "fake":
+        from vdsg.engines.fake_lane import build_fake_engine
+
+        return build_fake_engine(cfg)
+    raise EngineError(f"engine `{cfg.engine}` is not one of {', '.join(BUILDABLE_ENGINES)}")
 
 
 def build_actor(cfg: RunConfig, engine: Engine):
@@ -92,17 +102,25 @@ def build_actor(cfg: RunConfig, engine: Engine):
     raise EngineError(f"actor `{cfg.actor}` is not one of {', '.join(ACTORS)}")
 
 
-def build_run(cfg: RunConfig, *, record_path: Path | None, console: Console, actor: Any = None) -> Run:
+def build_run(cfg: RunConfig, *, record_path: Path | None = None, console: Console | None = None,
+              actor: Any = None, timer: StageTimer | None = None) -> Run:
     """Everything for one episode. The engine is closed again if anything after it fails.
 
     `actor`: any object with the Actor protocol (vdsg/actors/base.py); default: cfg.actor's.
+    `console`: default a quiet one. `timer`: a StageTimer the referee reports each stage's end to
+    (benchmarks); none by default, and then the referee times nothing.
     """
+    console = console if console is not None else Console("quiet")
     engine = build_engine(cfg)
     try:
         if cfg.engine == "doom":
             from vdsg.doom.lane import doom_lane
 
             lane = doom_lane(cfg, engine)
+        elif cfg.engine == "fake":
+            from vdsg.engines.fake_lane import fake_lane
+
+            lane = fake_lane(cfg, engine)
         else:
             from vdsg.wolf.lane import wolf_lane
 
@@ -117,6 +135,6 @@ def build_run(cfg: RunConfig, *, record_path: Path | None, console: Console, act
     referee = Referee(
         engine, lane.situation, chosen, Actuator(engine.units, lane.router, lane.escape), Desk(),
         record=record, console=console, senses=lane.senses, header={"config": config, **lane.header},
-        hooks=lane.hooks,
+        hooks=lane.hooks, timer=timer,
     )
     return Run(cfg, engine, referee, record, {"router": lane.router, **lane.extras})

@@ -10,6 +10,8 @@
 from __future__ import annotations
 
 import ast
+import importlib
+import subprocess
 import sys
 import tomllib
 from pathlib import Path
@@ -90,3 +92,63 @@ def test_ci_runs_the_readme_test_command_and_nothing_else() -> None:
     assert commands[-1] == "make test"
     assert all(c.startswith(("set ", "cd ")) for c in commands[:-1]), commands
     assert "make test" in (ROOT / "README.md").read_text(encoding="utf-8")
+
+
+# --- the public surface ----------------------------------------------------------------------------
+
+EXAMPLE_SCRIPTS = sorted((ROOT / "examples").glob("*.py"))
+
+
+@pytest.mark.parametrize("script", EXAMPLE_SCRIPTS, ids=lambda p: p.name)
+def test_examples_import_only_the_top_level_vdsg(script: Path) -> None:
+    import vdsg
+
+    allowed = set(sys.stdlib_module_names) | {"__future__", "numpy"}
+    for node in ast.walk(ast.parse(script.read_text(encoding="utf-8"))):
+        if isinstance(node, ast.Import):
+            for alias in node.names:
+                assert alias.name in allowed or alias.name == "vdsg", f"{script.name} imports `{alias.name}`"
+        elif isinstance(node, ast.ImportFrom):
+            module = node.module or ""
+            if module == "vdsg":
+                missing = [a.name for a in node.names if a.name not in vdsg.__all__]
+                assert not missing, f"{script.name} imports {missing}, not public names of `vdsg`"
+            else:
+                assert module.split(".")[0] in allowed, f"{script.name} imports from `{module}`, not the top-level vdsg"
+
+
+def test_every_public_name_resolves_to_its_defining_module() -> None:
+    import vdsg
+
+    for name, module in vdsg._EXPORTS.items():
+        value = getattr(vdsg, name)
+        assert value is getattr(importlib.import_module(module), name), name
+
+
+def test_the_package_init_only_re_exports() -> None:
+    tree = ast.parse((ROOT / "vdsg" / "__init__.py").read_text(encoding="utf-8"))
+    defined = {n.name for n in tree.body if isinstance(n, (ast.FunctionDef, ast.ClassDef))}
+    assert defined <= {"__getattr__", "__dir__"}, defined
+
+
+HEAVY = "{'vizdoom', 'z3', 'lark', 'numpy'}"
+
+
+def loaded_after(statement: str) -> str:
+    probe = f"import sys; {statement}; print(sorted({{m.split('.')[0] for m in sys.modules}} & {HEAVY}))"
+    return subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True).stdout.strip()
+
+
+def test_importing_vdsg_alone_loads_nothing_heavy() -> None:
+    assert loaded_after("import vdsg") == "[]"
+
+
+def test_the_public_names_start_neither_vizdoom_nor_z3() -> None:
+    # the order grammar (lark) and numpy are the runtime's own; the engines and the prover come later
+    assert loaded_after("from vdsg import Referee, RunConfig, build_run, audit, check_engine, Console") \
+        == "['lark', 'numpy']"
+
+
+@pytest.mark.parametrize("script", sorted((ROOT / "benchmarks").glob("*.py")), ids=lambda p: p.name)
+def test_benchmarks_import_nothing_from_tests(script: Path) -> None:
+    assert "tests" not in imports_of(script), f"benchmarks/{script.name} imports from tests/"

@@ -15,6 +15,7 @@ from typing import Any, Sequence
 import numpy as np
 
 from vdsg.engines.base import Observation, Outcome, Pose, Units
+from vdsg.engines.guard import EpisodeGuard
 from vdsg.errors import EngineError, WadError
 from vdsg.spec import Button, MaskedCommand
 
@@ -120,6 +121,7 @@ class VizDoomEngine:
     """DOOM at the wheel. Construct, reset(seed), step(...) until terminal, close()."""
 
     name = "doom"
+    detail_type = DoomDetail
 
     def __init__(
         self,
@@ -151,9 +153,7 @@ class VizDoomEngine:
         self._game = self._start(visible)
         self._vd = __import__("vizdoom")
         self._variables = [getattr(self._vd.GameVariable, v) for v in VARIABLES]
-        self._started = False
-        self._finished = False
-        self._closed = False
+        self._guard = EpisodeGuard()
         self._tic = 0
 
     # --- configuration -------------------------------------------------------------------------
@@ -218,38 +218,29 @@ class VizDoomEngine:
 
     # --- the protocol --------------------------------------------------------------------------
 
-    def reset(self, seed: int) -> Observation:
-        self._require_open()
+    def reset(self, seed: int) -> Observation[DoomDetail]:
+        self._guard.reset()
         try:
             self._game.set_seed(int(seed) & 0x7FFFFFFF)
             self._game.new_episode()
         except Exception as exc:
             raise EngineError(f"vizdoom failed to start an episode: {exc}") from None
-        self._started = True
-        self._finished = False
-        return self._observe()
+        return self._guard.observed(self._observe())
 
-    def step(self, command: MaskedCommand, tics: int) -> Observation:
-        self._require_open()
-        if not isinstance(command, MaskedCommand):
-            raise EngineError("the engine accepts only a masked command (spec.mask.mask_command)")
-        if not self._started:
-            raise EngineError("step called before reset")
-        if self._finished:
-            raise EngineError("step called after the episode ended")
+    def step(self, command: MaskedCommand, tics: int) -> Observation[DoomDetail]:
+        self._guard.step(command, tics)
         try:
             self._game.make_action(self._action(command, tics), int(tics))
         except Exception as exc:
             raise EngineError(f"vizdoom stopped: {type(exc).__name__}") from None
-        return self._observe(self._tic + int(tics))
+        return self._guard.observed(self._observe(self._tic + int(tics)))
 
     def console_command(self, text: str) -> None:
         """Send a console command (`give shotgun`). It changes the game: for tests, never in a measured run."""
         self._game.send_game_command(text)
 
     def close(self) -> None:
-        if not self._closed:
-            self._closed = True
+        if self._guard.close():
             try:
                 self._game.close()
             except Exception:  # a dead engine process has nothing left to close
@@ -262,10 +253,6 @@ class VizDoomEngine:
         self.close()
 
     # --- translation ---------------------------------------------------------------------------
-
-    def _require_open(self) -> None:
-        if self._closed:
-            raise EngineError("the engine is closed")
 
     @staticmethod
     def _action(command: MaskedCommand, tics: int) -> list[float]:
@@ -283,7 +270,7 @@ class VizDoomEngine:
             action[-1] = -command.turn_deg / max(1, tics)
         return action
 
-    def _observe(self, tic_expected: int | None = None) -> Observation:
+    def _observe(self, tic_expected: int | None = None) -> Observation[DoomDetail]:
         game = self._game
         values = {name: float(game.get_game_variable(v)) for name, v in zip(VARIABLES, self._variables)}
         tic = int(game.get_episode_time())
@@ -302,7 +289,6 @@ class VizDoomEngine:
             "damage_taken": values["DAMAGE_TAKEN"],
         }
         if game.is_episode_finished():
-            self._finished = True
             if game.is_player_dead() or values["DEAD"] > 0:
                 outcome = Outcome.DIED
             elif game.is_episode_timeout_reached():

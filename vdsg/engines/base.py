@@ -9,6 +9,11 @@ Call order, the way i_system.h writes it down:
      observed after them. Only a MaskedCommand (spec.mask.mask_command's type) is accepted. Calling
      step before reset, or after an observation with `terminal` set, raises EngineError.
   4. `close()` releases the engine; calling it again does nothing. Engines are context managers.
+The guards of 2–4 are written once, in vdsg/engines/guard.py, and every engine uses them;
+vdsg/engines/conformance.py (`check_engine`) checks an engine against this whole contract.
+Each engine declares `detail_type`, the class of its Observation's `detail` (DOOM's DoomDetail,
+Wolfenstein's WolfDetail, the fake engine's FakeDetail): `Observation[DoomDetail]` is what DOOM's
+situation report reads, and its signature says so.
 Every threshold outside this package is derived from `units`, never written in one engine's units.
 """
 
@@ -16,7 +21,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from enum import Enum
-from typing import Any, Protocol, runtime_checkable
+from typing import Any, Generic, Protocol, TypeVar, runtime_checkable
 
 import numpy as np
 
@@ -67,9 +72,16 @@ class Pose:
     z: float = 0.0
 
 
+DetailT = TypeVar("DetailT")
+DetailT_co = TypeVar("DetailT_co", covariant=True)
+
+
 @dataclass
-class Observation:
-    """What the engine observed after a reset or a step. Nothing to report is None, never a zero."""
+class Observation(Generic[DetailT]):
+    """What the engine observed after a reset or a step. Nothing to report is None, never a zero.
+
+    Generic in its `detail`: `Observation[DoomDetail]` is an observation of DOOM.
+    """
 
     tic: int
     pose: Pose
@@ -78,16 +90,17 @@ class Observation:
     frame: np.ndarray | None  # (H, W, 3) uint8 RGB of the rendered view, or None
     terminal: bool = False
     outcome: Outcome | None = None
-    detail: Any = None  # engine-specific payload read only by that engine's situation report
+    detail: DetailT | None = None  # the engine's own payload (its `detail_type`), read only by its situation report
     counters: dict[str, float] = field(default_factory=dict)  # engine counters (kills, damage, ...)
 
 
 @runtime_checkable
-class Engine(Protocol):
+class Engine(Protocol[DetailT_co]):
     name: str
     units: Units
+    detail_type: type  # the class of every non-terminal Observation's `detail`
 
-    def reset(self, seed: int) -> Observation: ...
-    def step(self, command: MaskedCommand, tics: int) -> Observation: ...
+    def reset(self, seed: int) -> Observation[DetailT_co]: ...
+    def step(self, command: MaskedCommand, tics: int) -> Observation[DetailT_co]: ...
     def close(self) -> None: ...
     def describe(self) -> dict[str, Any]: ...

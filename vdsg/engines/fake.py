@@ -10,10 +10,10 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, replace
-from typing import Any
+from typing import Any, ClassVar
 
 from vdsg.engines.base import Observation, Outcome, Pose, Units
-from vdsg.errors import EngineError
+from vdsg.engines.guard import EpisodeGuard
 from vdsg.spec import Button, MaskedCommand, Weapon
 
 FAKE_UNITS = Units(
@@ -68,19 +68,16 @@ class FakeEngine:
     give_at: dict[int, Weapon] = field(default_factory=dict)  # tic → weapon handed to the pilot
     name: str = "fake"
     units: Units = FAKE_UNITS
+    detail_type: ClassVar[type] = FakeDetail
 
     def __post_init__(self) -> None:
-        self._started = False
-        self._closed = False
-        self._terminal = False
+        self._guard = EpisodeGuard()
 
     def describe(self) -> dict[str, Any]:
         return {"engine": "fake", "things": len(self.things), "half_size": self.half_size}
 
-    def reset(self, seed: int) -> Observation:
-        if self._closed:
-            raise EngineError("the engine is closed")
-        self._started, self._terminal = True, False
+    def reset(self, seed: int) -> Observation[FakeDetail]:
+        self._guard.reset()
         self._tic = 0
         self._pose = Pose(0.0, 0.0, 0.0)
         self._health = 100.0
@@ -93,15 +90,8 @@ class FakeEngine:
                           "damage_taken": 0.0}
         return self._observe(None)
 
-    def step(self, command: MaskedCommand, tics: int) -> Observation:
-        if self._closed:
-            raise EngineError("the engine is closed")
-        if not isinstance(command, MaskedCommand):
-            raise EngineError("the engine accepts only a masked command (spec.mask.mask_command)")
-        if not self._started:
-            raise EngineError("step called before reset")
-        if self._terminal:
-            raise EngineError("step called after the episode ended")
+    def step(self, command: MaskedCommand, tics: int) -> Observation[FakeDetail]:
+        self._guard.step(command, tics)
         for _ in range(int(tics)):
             self._tic_once(command, tics)
             if self._tic in self.give_at:
@@ -121,7 +111,7 @@ class FakeEngine:
         return self._observe(outcome, shot)
 
     def close(self) -> None:
-        self._closed = True
+        self._guard.close()
 
     def __enter__(self) -> "FakeEngine":
         return self
@@ -197,9 +187,8 @@ class FakeEngine:
                     self._keys.add(t.key)
                 del self._alive[t.id]
 
-    def _observe(self, outcome: Outcome | None, shot: bool = False) -> Observation:
+    def _observe(self, outcome: Outcome | None, shot: bool = False) -> Observation[FakeDetail]:
         terminal = outcome is not None
-        self._terminal = terminal
         detail = FakeDetail(
             things=tuple(self._present()),
             in_view=self._visible(),
@@ -209,7 +198,7 @@ class FakeEngine:
             keys=frozenset(self._keys),
             half_size=self.half_size,
         )
-        return Observation(
+        return self._guard.observed(Observation(
             tic=self._tic,
             pose=self._pose,
             health=self._health,
@@ -219,4 +208,4 @@ class FakeEngine:
             outcome=outcome,
             detail=None if terminal else detail,
             counters=dict(self._counters),
-        )
+        ))

@@ -15,6 +15,7 @@ from pathlib import Path
 from typing import Any
 
 from vdsg.engines.base import Observation, Outcome, Pose, Units
+from vdsg.engines.guard import EpisodeGuard
 from vdsg.errors import EngineError
 from vdsg.spec import MaskedCommand
 
@@ -51,6 +52,7 @@ class WolfEngine:
 
     name = "wolf"
     units = UNITS
+    detail_type = WolfDetail
 
     def __init__(self, map_number: int = 1, data_dir: Path | None = None, difficulty: int = 2,
                  timeout_tics: int | None = None) -> None:
@@ -74,27 +76,17 @@ class WolfEngine:
         self._atlas = self._textures.atlas(tuple(palette[ceiling_colour(slot)]), tuple(palette[FLOOR_COLOUR]))
         self._grids = GridCache()
         self._world: World | None = None
-        self._terminal = False
-        self._closed = False
+        self._guard = EpisodeGuard()
 
     # --- protocol ---------------------------------------------------------------------------------
 
-    def reset(self, seed: int) -> Observation:
-        self._require_open()
+    def reset(self, seed: int) -> Observation[WolfDetail]:
+        self._guard.reset()
         self._world = setup_level(self._planes, self.difficulty, int(seed), self.map_number - 1)
-        self._terminal = False
         return self._observe(())
 
-    def step(self, command: MaskedCommand, tics: int) -> Observation:
-        self._require_open()
-        if not isinstance(command, MaskedCommand):
-            raise EngineError("step takes a MaskedCommand (made by spec.mask_command), nothing else")
-        if self._world is None:
-            raise EngineError("step before reset")
-        if self._terminal:
-            raise EngineError("step after the episode ended; reset first")
-        if not isinstance(tics, int) or tics < 1:
-            raise EngineError(f"tics `{tics}` is not a positive whole number")
+    def step(self, command: MaskedCommand, tics: int) -> Observation[WolfDetail]:
+        self._guard.step(command, tics)
         world = self._world
         used = []
         for tic_input in tic_inputs(command, tics):
@@ -106,7 +98,7 @@ class WolfEngine:
         return self._observe(tuple(used))
 
     def close(self) -> None:
-        self._closed = True
+        self._guard.close()
         self._world = None
 
     def describe(self) -> dict[str, Any]:
@@ -139,10 +131,6 @@ class WolfEngine:
             raise EngineError("no episode: reset first")
         return self._world
 
-    def _require_open(self) -> None:
-        if self._closed:
-            raise EngineError("the engine is closed")
-
     def _timed_out(self) -> bool:
         return self.timeout_tics is not None and self._world is not None and self._world.tic >= self.timeout_tics
 
@@ -152,11 +140,11 @@ class WolfEngine:
             return OUTCOMES[world.game.playstate]
         return Outcome.TIMED_OUT if self._timed_out() else None
 
-    def _observe(self, used: tuple[str, ...]) -> Observation:
+    def _observe(self, used: tuple[str, ...]) -> Observation[WolfDetail]:
         world = self._world
         frame = render(world, self._textures, self._atlas)
         outcome = self._outcome()
-        self._terminal = outcome is not None
+        terminal = outcome is not None
         x, y = wolf_to_pose(world.player.x, world.player.y)
         detail: WolfDetail = build_detail(world, self._grids.grid(world), frame.teacher, frame.drawn,
                                           self.map_number, used)
@@ -172,9 +160,9 @@ class WolfEngine:
             "treasure": float(g.treasurecount), "treasure_total": float(g.treasuretotal),
             "secrets": float(g.secretcount), "score": float(g.score),
         }
-        return Observation(tic=world.tic, pose=Pose(x, y, float(world.player.angle)), health=float(g.health),
-                           armour=None, frame=frame.image, terminal=self._terminal, outcome=outcome,
-                           detail=detail, counters=counters)
+        return self._guard.observed(Observation(
+            tic=world.tic, pose=Pose(x, y, float(world.player.angle)), health=float(g.health), armour=None,
+            frame=frame.image, terminal=terminal, outcome=outcome, detail=detail, counters=counters))
 
 
 __all__ = ["WolfEngine", "UNITS"]
