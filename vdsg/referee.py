@@ -67,6 +67,17 @@ class Sense(Protocol):
     def observe(self, obs: Observation, facts: Facts, motion: Any) -> dict | None: ...
 
 
+class StageTimer(Protocol):
+    """Told, by name, the end of each stage of the loop (benchmarks/runtime_cost.py keeps the clock).
+
+    Stages in order: reset (once), then per decision orders, situation, admission, actor, actuator,
+    damage ledger, sense:<name> for each sense, record, console and hooks, engine. With no timer
+    (the default) the referee only tests for one, so timing costs nothing when it is off.
+    """
+
+    def lap(self, stage: str) -> None: ...
+
+
 @dataclass
 class Hooks:
     """Optional per-decision observers (Rerun logging, benchmarks). They never change a decision."""
@@ -90,6 +101,7 @@ class Referee:
         max_decisions: int | None = None,
         header: dict | None = None,
         hooks: Hooks | None = None,
+        timer: StageTimer | None = None,
     ) -> None:
         self.engine = engine
         self.situation = situation
@@ -102,6 +114,7 @@ class Referee:
         self.max_decisions = max_decisions
         self.header = header or {}
         self.hooks = hooks or Hooks()
+        self.timer = timer
         self.ledger = DamageLedger(engine.units)
         self._inbox: "queue.Queue[tuple[str, IntakeEvent | None]]" = queue.Queue()
         self._last_goal: str | None = None
@@ -154,6 +167,9 @@ class Referee:
             obs = self.engine.reset(seed)
             self.actor.reset(seed)
             self.actuator.reset()
+            timer = self.timer
+            if timer is not None:
+                timer.lap("reset")
             while True:
                 if obs.terminal:
                     outcome = obs.outcome
@@ -162,11 +178,15 @@ class Referee:
                     outcome = Outcome.TIMED_OUT
                     break
                 self._apply_inbox(self._decisions, obs.tic / units.tics_per_second)
+                if timer is not None:
+                    timer.lap("orders")
                 command = self._decide(obs)
                 # Counted once made and recorded: a step the engine fails or Ctrl-C cuts short still
                 # leaves its decision line, and the summary's count is the record's.
                 self._decisions += 1
                 obs = self.engine.step(command, units.tics_per_decision)
+                if timer is not None:
+                    timer.lap("engine")
         except KeyboardInterrupt:
             outcome, error = Outcome.INTERRUPTED, "interrupted by the operator"
         except EngineError as exc:
@@ -176,19 +196,32 @@ class Referee:
         return self._finish(outcome or Outcome.INTERRUPTED, obs, error)
 
     def _decide(self, obs: Observation):
+        timer = self.timer
         facts = self.situation.report(obs)
+        if timer is not None:
+            timer.lap("situation")
         atoms = atoms_from_facts(facts)
         standing = self.desk.standing()
         orders = [o for _, _, o in standing]
         admission = admit(atoms, orders)
+        if timer is not None:
+            timer.lap("admission")
         proposal = checked(self.actor.propose(facts, admission.domain), self.actor.name)
         goal = choose(admission, proposal.scores)
         reason = proposal.reason_for(goal)
+        if timer is not None:
+            timer.lap("actor")
         act = self.actuator.act(goal, facts, admission)
+        if timer is not None:
+            timer.lap("actuator")
         hit = self.ledger.observe(facts, self._last_goal)
+        if timer is not None:
+            timer.lap("damage ledger")
         readings = {}
         for sense in self.senses:
             reading = sense.observe(obs, facts, act.motion)
+            if timer is not None:
+                timer.lap(f"sense:{sense.name}")
             if reading is not None:
                 said = reading.pop("say", None)
                 if said:
@@ -222,6 +255,8 @@ class Referee:
         line["masked"] = command_to_json(mask_command(act.command, atoms, orders))
         written = self._write(line)
         command = replay_command(json.loads(written), atoms, orders)
+        if timer is not None:
+            timer.lap("record")
         if command.pressed[Button.TRIGGER]:
             self._triggers += 1
         self._last_goal = goal.name
@@ -230,6 +265,8 @@ class Referee:
                               admission.receipts, key=act.key)
         for hook in self.hooks.on_decision:
             hook(obs, facts, line)
+        if timer is not None:
+            timer.lap("console and hooks")
         return command
 
     # --- record --------------------------------------------------------------------------------
