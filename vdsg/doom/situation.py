@@ -107,7 +107,7 @@ class DoomSituation:
         """The navigator's answer to "is this pickup (by id) still within reach?" (None: assume so)."""
         self._reachable = reachable
 
-    def report(self, obs: Observation) -> Facts:
+    def report(self, obs: Observation[DoomDetail]) -> Facts:
         detail: DoomDetail = obs.detail
         v = detail.variables
         pose = obs.pose

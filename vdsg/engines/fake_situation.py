@@ -20,7 +20,7 @@ class FakeSituation:
     sectors: int = 16
     _last_health: float | None = None
 
-    def report(self, obs: Observation) -> Facts:
+    def report(self, obs: Observation[FakeDetail]) -> Facts:
         d: FakeDetail = obs.detail
         pose = obs.pose
         damage = 0.0 if self._last_health is None else max(0.0, self._last_health - obs.health)

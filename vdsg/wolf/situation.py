@@ -64,7 +64,7 @@ class WolfSituation:
         """The navigator's answer to "is this pickup (by id) still within reach?" (None: assume so)."""
         self._reachable = reachable
 
-    def report(self, obs: Observation) -> Facts:
+    def report(self, obs: Observation[WolfDetail]) -> Facts:
         d: WolfDetail = obs.detail
         pose = obs.pose
         if obs.tic < self._last_tic:  # a new episode
