@@ -34,7 +34,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from benchmarks.eye_report import machine, pct  # noqa: E402
-from tests.senses.doom_walk import DOOM_UNITS, walk  # noqa: E402
+from vdsg.doom.walk import DOOM_UNITS, walk  # noqa: E402
 from vdsg.senses.eye.classes import CLASSES, STRUCTURE, THINGS, ModelSettings, Seen  # noqa: E402
 from vdsg.senses.eye.model import Eye, EyeSettings, Look  # noqa: E402
 from vdsg.senses.eye.labelling import NONE, label_columns, runs  # noqa: E402

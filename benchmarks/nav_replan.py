@@ -24,7 +24,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
-from tests.navigator.follower import embedded_iwad, follow, make_game  # noqa: E402
+from vdsg.doom.follower import embedded_iwad, follow, make_game  # noqa: E402
 from vdsg.doom.navigator import Navigator  # noqa: E402
 
 

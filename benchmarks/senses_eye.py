@@ -22,7 +22,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from tests.senses.doom_walk import DOOM_UNITS, walk  # noqa: E402
+from vdsg.doom.walk import DOOM_UNITS, walk  # noqa: E402
 from benchmarks.eye_report import class_line, eps_medians, looks_alone, machine, pct  # noqa: E402
 from vdsg.senses.eye.classes import THINGS, Seen  # noqa: E402
 

@@ -25,7 +25,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from benchmarks.eye_report import class_line, eps_medians, looks_alone, machine, pct  # noqa: E402
-from tests.senses.test_eye_wolf import walk  # noqa: E402
+from vdsg.wolf.walk import walk  # noqa: E402
 from vdsg.wolf.engine.engine import UNITS  # noqa: E402
 from vdsg.senses.eye.classes import THINGS, Seen  # noqa: E402
 from vdsg.senses.eye.quantiser import WORKING_ROWS  # noqa: E402

@@ -20,7 +20,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from tests.senses.doom_walk import DOOM_UNITS, RUN_COMMAND, make_game, pose_of  # noqa: E402
+from vdsg.doom.walk import DOOM_UNITS, RUN_COMMAND, make_game, pose_of  # noqa: E402
 from vdsg.senses.odometer import Odometer, planar_displacement  # noqa: E402
 from vdsg.doom.teacher import DoomTeacher  # noqa: E402
 

@@ -9,7 +9,7 @@ from __future__ import annotations
 import pytest
 
 from vdsg.doom.navigator import Navigator
-from tests.navigator.follower import embedded_iwad, follow, make_game
+from vdsg.doom.follower import embedded_iwad, follow, make_game
 
 DECISIONS = 300
 

@@ -10,7 +10,7 @@ The run is deterministic for a seed (ViZDoom's seeded episodes, the walker's see
 
 import pytest
 
-from tests.senses.doom_walk import DOOM_UNITS, walk
+from vdsg.doom.walk import DOOM_UNITS, walk
 from vdsg.senses.eye.classes import Seen
 
 AGREEMENT_FLOOR = 0.88

@@ -4,15 +4,7 @@ from __future__ import annotations
 
 from vdsg.wolf.engine.formats import MapPlanes
 from vdsg.wolf.engine.maptext import map_from_text
-from vdsg.spec import Button, ButtonVector, MaskedCommand, concrete_atoms, mask_command
-
-NO_ORDERS: list = []
-
-
-def command(*buttons: Button, turn_deg: float | None = None) -> MaskedCommand:
-    """A masked command with no order in force, exactly as the runtime would hand it over."""
-    pressed = tuple(b in buttons for b in Button)
-    return mask_command(ButtonVector(pressed, turn_deg), concrete_atoms(), NO_ORDERS)
+from vdsg.wolf.pilot import command  # the scripted pilot's masked command, shared
 
 
 def box_map(cells: dict[tuple[int, int], str], name: str = "test", legend: str = "",

@@ -8,7 +8,7 @@ import pytest
 from vdsg.engines.base import Outcome
 from vdsg.wolf.engine import WolfEngine
 
-from .pilot import Pilot, fly
+from vdsg.wolf.pilot import Pilot, fly
 
 
 @pytest.mark.parametrize("map_number", [1, 2, 3])

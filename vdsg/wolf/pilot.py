@@ -13,9 +13,12 @@ from collections import deque
 
 from vdsg.engines.base import Observation
 from vdsg.wolf.engine.detail import WolfDetail, tile_centre
-from vdsg.spec import Button
+from vdsg.spec import Button, ButtonVector, MaskedCommand, concrete_atoms, mask_command
 
-from .helpers import command
+
+def command(*buttons: Button, turn_deg: float | None = None) -> MaskedCommand:
+    """A masked command with no order in force, exactly as the runtime would hand it over."""
+    return mask_command(ButtonVector(tuple(b in buttons for b in Button), turn_deg), concrete_atoms(), [])
 
 STEPS = ((1, 0), (-1, 0), (0, 1), (0, -1))
 
