@@ -10,7 +10,7 @@ from __future__ import annotations
 import os
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Sequence
+from typing import Any, NamedTuple, Sequence
 
 import numpy as np
 
@@ -74,8 +74,9 @@ def wad_maps(path: Path) -> list[str]:
         raise WadError(f"`{path}` is not a readable WAD ({str(exc).rstrip('.').lower() or type(exc).__name__})") from None
 
 
-@dataclass(frozen=True)
-class LabelInfo:
+# LabelInfo and ObjectInfo are named tuples, not dataclasses: some 200 objects are built every
+# decision, and a tuple is built several times faster than a frozen dataclass (same fields, same reads).
+class LabelInfo(NamedTuple):
     """One sprite visible this frame, from the labels buffer's side list."""
 
     value: int
@@ -88,8 +89,7 @@ class LabelInfo:
     height: int
 
 
-@dataclass(frozen=True)
-class ObjectInfo:
+class ObjectInfo(NamedTuple):
     """One actor of the level as ViZDoom reports it (position in map units, angle in degrees)."""
 
     id: int
@@ -297,27 +297,26 @@ class VizDoomEngine:
                 outcome = Outcome.EXIT_REACHED
             return Observation(tic, pose, values["HEALTH"], values["ARMOR"], None, True, outcome, None, counters)
         state = game.get_state()
+        # The buffers are ViZDoom's own arrays, handed on without a copy; the lists are built with
+        # list comprehensions (no generator frames) into the detail's tuples.
+        label, obj = LabelInfo, ObjectInfo
         detail = DoomDetail(
             depth=state.depth_buffer,
             labels_buffer=state.labels_buffer,
-            labels=tuple(
-                LabelInfo(l.value, l.object_id, l.object_name, l.object_category, l.x, l.y, l.width, l.height)
-                for l in state.labels
-            ),
-            objects=tuple(
-                ObjectInfo(
-                    o.id, o.name, o.category, o.position_x, o.position_y, o.position_z,
-                    o.angle, o.velocity_x, o.velocity_y, o.sector_id,
-                )
-                for o in state.objects
-            ),
-            sector_heights=tuple((s.id, s.floor_height, s.ceiling_height) for s in state.sectors),
+            labels=tuple([label(l.value, l.object_id, l.object_name, l.object_category, l.x, l.y, l.width, l.height)
+                          for l in state.labels]),
+            objects=tuple([obj(o.id, o.name, o.category, o.position_x, o.position_y, o.position_z,
+                               o.angle, o.velocity_x, o.velocity_y, o.sector_id) for o in state.objects]),
+            sector_heights=tuple([(s.id, s.floor_height, s.ceiling_height) for s in state.sectors]),
             variables=values,
             notifications=_strip_controls(state.notifications_buffer or ""),
         )
         return Observation(tic, pose, values["HEALTH"], values["ARMOR"], state.screen_buffer, False, None, detail, counters)
 
 
+_CONTROLS = dict.fromkeys(range(0x1C, 0x20))
+
+
 def _strip_controls(text: str) -> str:
     """ZDoom wraps messages in colour/separator control characters 0x1c–0x1f."""
-    return "".join(ch for ch in text if not 0x1C <= ord(ch) <= 0x1F)
+    return text.translate(_CONTROLS) if text else text
