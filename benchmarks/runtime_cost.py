@@ -147,8 +147,9 @@ class Replay:
 class Witness:
     """Between the referee and its engine: times (c) and queues each command for the replays."""
 
-    def __init__(self, inner: Any, block: int, replays: list[Replay]) -> None:
+    def __init__(self, inner: Any, block: int, replays: list[Replay], timer: LapTimer) -> None:
         self._inner = inner
+        self._timer = timer
         self._block = block
         self._replays = replays
         self.pending: list[Pending] = []
@@ -174,7 +175,9 @@ class Witness:
             self.decision_s.append(end - self._last_end)
         self.pending.append(Pending(self._seed, self._n, command, (obs.pose.x, obs.pose.y)))
         if len(self.pending) >= self._block:
+            started = clock()
             self.catch_up()
+            self._timer.last += clock() - started  # the replays are no stage of this decision
         self._last_end = clock()
         return obs
 
@@ -194,7 +197,7 @@ def measure(cfg: RunConfig, decisions: int, block: int, records: Path) -> dict:
             seed += 1
             run = build_run(replace(cfg, seed=seed), record_path=records / f"seed-{seed}-{time.time_ns()}.jsonl",
                             console=Console("quiet", io.StringIO()), timer=timer)
-            witness = Witness(run.engine, block, [raw, adapter])
+            witness = Witness(run.engine, block, [raw, adapter], timer)
             run.referee.engine = witness
             run.referee.max_decisions = decisions - sum(len(w.decision_s) for w in witnesses) + 1
             senses = [s.name for s in run.referee.senses]
