@@ -1,6 +1,6 @@
 """The runtime's cost per decision on DOOM E1M1, against the engine's own calls, in one run.
 
-    .venv/bin/python benchmarks/runtime_cost.py [--decisions N] [--block B] [--configs eye,no-eye]
+    .venv/bin/python benchmarks/runtime_cost.py [--decisions N] [--block B] [--configs no-eye,eye | --no-eye]
                                                 [--resolution 320x240] [--skill 3] [--json]
 
 Three things are timed side by side, for each configuration (with the eye, without it), in blocks
@@ -270,11 +270,12 @@ def main() -> None:
     parser.add_argument("--decisions", type=int, default=1500, help="decisions timed per configuration (default 1500)")
     parser.add_argument("--block", type=int, default=50, help="decisions per alternating block (default 50)")
     parser.add_argument("--configs", default="no-eye,eye", help="comma-separated: no-eye, eye (default both)")
+    parser.add_argument("--no-eye", action="store_true", help="only the configuration without the eye")
     parser.add_argument("--resolution", default="320x240")
     parser.add_argument("--skill", type=int, default=3)
     parser.add_argument("--json", action="store_true", help="also print the figures as one JSON object")
     args = parser.parse_args()
-    configs = [c.strip() for c in args.configs.split(",") if c.strip()]
+    configs = ["no-eye"] if args.no_eye else [c.strip() for c in args.configs.split(",") if c.strip()]
     unknown = [c for c in configs if c not in GOALS]
     if unknown or not configs:
         parser.error(f"--configs takes no-eye and/or eye, not `{','.join(unknown) or args.configs}`")
