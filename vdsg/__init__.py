@@ -15,6 +15,8 @@ import of `vdsg` itself stays light: each name is imported the first time it is 
 from __future__ import annotations
 
 import importlib
+import sys
+import types
 from typing import TYPE_CHECKING, Any
 
 __version__ = "0.1.0"
@@ -83,6 +85,20 @@ def __getattr__(name: str) -> Any:
 
 def __dir__() -> list[str]:
     return sorted(set(globals()) | set(_EXPORTS))
+
+
+class _Package(types.ModuleType):
+    """`vdsg.audit` is the public function, though a submodule of that name exists: importing the
+    submodule (which sets the package's attribute to it) leaves the function in place."""
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        if isinstance(value, types.ModuleType) and _EXPORTS.get(name) == f"vdsg.{name}":
+            self.__dict__.pop(name, None)  # the next look-up goes through __getattr__: the function
+            return
+        super().__setattr__(name, value)
+
+
+sys.modules[__name__].__class__ = _Package
 
 
 if TYPE_CHECKING:  # for type checkers and editors: the same names, imported eagerly

@@ -128,7 +128,7 @@ def test_every_public_name_resolves_to_its_defining_module() -> None:
 def test_the_package_init_only_re_exports() -> None:
     tree = ast.parse((ROOT / "vdsg" / "__init__.py").read_text(encoding="utf-8"))
     defined = {n.name for n in tree.body if isinstance(n, (ast.FunctionDef, ast.ClassDef))}
-    assert defined <= {"__getattr__", "__dir__"}, defined
+    assert defined <= {"__getattr__", "__dir__", "_Package"}, defined
 
 
 HEAVY = "{'vizdoom', 'z3', 'lark', 'numpy'}"
