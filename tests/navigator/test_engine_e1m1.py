@@ -9,7 +9,7 @@ from __future__ import annotations
 import pytest
 
 from vdsg.doom.mapsource import navigator_from_wad
-from tests.navigator.follower import embedded_iwad, follow, make_game
+from vdsg.doom.follower import embedded_iwad, follow, make_game
 
 DECISIONS = 300
 

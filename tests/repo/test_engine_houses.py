@@ -58,8 +58,9 @@ def test_the_engine_houses_do_not_import_each_other(house: str) -> None:
 
 
 def test_the_bundled_engine_knows_nothing_of_the_runtime() -> None:
-    """vdsg/wolf/engine/ is an engine: it may use the engine protocol and errors, nothing above."""
-    allowed = ("vdsg.engines.base", "vdsg.errors", "vdsg.spec", "vdsg.wolf.engine")
+    """vdsg/wolf/engine/ is an engine: it may use the engine protocol (and its shared episode guard)
+    and errors, nothing above."""
+    allowed = ("vdsg.engines.base", "vdsg.engines.guard", "vdsg.errors", "vdsg.spec", "vdsg.wolf.engine")
     engine = ROOT / "vdsg" / "wolf" / "engine"
     above = sorted(f"{p.relative_to(ROOT)}: {m}" for p in engine.rglob("*.py") for m in modules_imported(p)
                    if m.startswith("vdsg") and not any(m == a or m.startswith(a + ".") for a in allowed))

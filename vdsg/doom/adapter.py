@@ -10,11 +10,12 @@ from __future__ import annotations
 import os
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Sequence
+from typing import Any, NamedTuple, Sequence
 
 import numpy as np
 
 from vdsg.engines.base import Observation, Outcome, Pose, Units
+from vdsg.engines.guard import EpisodeGuard
 from vdsg.errors import EngineError, WadError
 from vdsg.spec import Button, MaskedCommand
 
@@ -73,8 +74,9 @@ def wad_maps(path: Path) -> list[str]:
         raise WadError(f"`{path}` is not a readable WAD ({str(exc).rstrip('.').lower() or type(exc).__name__})") from None
 
 
-@dataclass(frozen=True)
-class LabelInfo:
+# LabelInfo and ObjectInfo are named tuples, not dataclasses: some 200 objects are built every
+# decision, and a tuple is built several times faster than a frozen dataclass (same fields, same reads).
+class LabelInfo(NamedTuple):
     """One sprite visible this frame, from the labels buffer's side list."""
 
     value: int
@@ -87,8 +89,7 @@ class LabelInfo:
     height: int
 
 
-@dataclass(frozen=True)
-class ObjectInfo:
+class ObjectInfo(NamedTuple):
     """One actor of the level as ViZDoom reports it (position in map units, angle in degrees)."""
 
     id: int
@@ -120,6 +121,7 @@ class VizDoomEngine:
     """DOOM at the wheel. Construct, reset(seed), step(...) until terminal, close()."""
 
     name = "doom"
+    detail_type = DoomDetail
 
     def __init__(
         self,
@@ -151,9 +153,7 @@ class VizDoomEngine:
         self._game = self._start(visible)
         self._vd = __import__("vizdoom")
         self._variables = [getattr(self._vd.GameVariable, v) for v in VARIABLES]
-        self._started = False
-        self._finished = False
-        self._closed = False
+        self._guard = EpisodeGuard()
         self._tic = 0
 
     # --- configuration -------------------------------------------------------------------------
@@ -218,38 +218,29 @@ class VizDoomEngine:
 
     # --- the protocol --------------------------------------------------------------------------
 
-    def reset(self, seed: int) -> Observation:
-        self._require_open()
+    def reset(self, seed: int) -> Observation[DoomDetail]:
+        self._guard.reset()
         try:
             self._game.set_seed(int(seed) & 0x7FFFFFFF)
             self._game.new_episode()
         except Exception as exc:
             raise EngineError(f"vizdoom failed to start an episode: {exc}") from None
-        self._started = True
-        self._finished = False
-        return self._observe()
+        return self._guard.observed(self._observe())
 
-    def step(self, command: MaskedCommand, tics: int) -> Observation:
-        self._require_open()
-        if not isinstance(command, MaskedCommand):
-            raise EngineError("the engine accepts only a masked command (spec.mask.mask_command)")
-        if not self._started:
-            raise EngineError("step called before reset")
-        if self._finished:
-            raise EngineError("step called after the episode ended")
+    def step(self, command: MaskedCommand, tics: int) -> Observation[DoomDetail]:
+        self._guard.step(command, tics)
         try:
             self._game.make_action(self._action(command, tics), int(tics))
         except Exception as exc:
             raise EngineError(f"vizdoom stopped: {type(exc).__name__}") from None
-        return self._observe(self._tic + int(tics))
+        return self._guard.observed(self._observe(self._tic + int(tics)))
 
     def console_command(self, text: str) -> None:
         """Send a console command (`give shotgun`). It changes the game: for tests, never in a measured run."""
         self._game.send_game_command(text)
 
     def close(self) -> None:
-        if not self._closed:
-            self._closed = True
+        if self._guard.close():
             try:
                 self._game.close()
             except Exception:  # a dead engine process has nothing left to close
@@ -262,10 +253,6 @@ class VizDoomEngine:
         self.close()
 
     # --- translation ---------------------------------------------------------------------------
-
-    def _require_open(self) -> None:
-        if self._closed:
-            raise EngineError("the engine is closed")
 
     @staticmethod
     def _action(command: MaskedCommand, tics: int) -> list[float]:
@@ -283,7 +270,7 @@ class VizDoomEngine:
             action[-1] = -command.turn_deg / max(1, tics)
         return action
 
-    def _observe(self, tic_expected: int | None = None) -> Observation:
+    def _observe(self, tic_expected: int | None = None) -> Observation[DoomDetail]:
         game = self._game
         values = {name: float(game.get_game_variable(v)) for name, v in zip(VARIABLES, self._variables)}
         tic = int(game.get_episode_time())
@@ -302,7 +289,6 @@ class VizDoomEngine:
             "damage_taken": values["DAMAGE_TAKEN"],
         }
         if game.is_episode_finished():
-            self._finished = True
             if game.is_player_dead() or values["DEAD"] > 0:
                 outcome = Outcome.DIED
             elif game.is_episode_timeout_reached():
@@ -311,27 +297,26 @@ class VizDoomEngine:
                 outcome = Outcome.EXIT_REACHED
             return Observation(tic, pose, values["HEALTH"], values["ARMOR"], None, True, outcome, None, counters)
         state = game.get_state()
+        # The buffers are ViZDoom's own arrays, handed on without a copy; the lists are built with
+        # list comprehensions (no generator frames) into the detail's tuples.
+        label, obj = LabelInfo, ObjectInfo
         detail = DoomDetail(
             depth=state.depth_buffer,
             labels_buffer=state.labels_buffer,
-            labels=tuple(
-                LabelInfo(l.value, l.object_id, l.object_name, l.object_category, l.x, l.y, l.width, l.height)
-                for l in state.labels
-            ),
-            objects=tuple(
-                ObjectInfo(
-                    o.id, o.name, o.category, o.position_x, o.position_y, o.position_z,
-                    o.angle, o.velocity_x, o.velocity_y, o.sector_id,
-                )
-                for o in state.objects
-            ),
-            sector_heights=tuple((s.id, s.floor_height, s.ceiling_height) for s in state.sectors),
+            labels=tuple([label(l.value, l.object_id, l.object_name, l.object_category, l.x, l.y, l.width, l.height)
+                          for l in state.labels]),
+            objects=tuple([obj(o.id, o.name, o.category, o.position_x, o.position_y, o.position_z,
+                               o.angle, o.velocity_x, o.velocity_y, o.sector_id) for o in state.objects]),
+            sector_heights=tuple([(s.id, s.floor_height, s.ceiling_height) for s in state.sectors]),
             variables=values,
             notifications=_strip_controls(state.notifications_buffer or ""),
         )
         return Observation(tic, pose, values["HEALTH"], values["ARMOR"], state.screen_buffer, False, None, detail, counters)
 
 
+_CONTROLS = dict.fromkeys(range(0x1C, 0x20))
+
+
 def _strip_controls(text: str) -> str:
     """ZDoom wraps messages in colour/separator control characters 0x1c–0x1f."""
-    return "".join(ch for ch in text if not 0x1C <= ord(ch) <= 0x1F)
+    return text.translate(_CONTROLS) if text else text
