@@ -1,6 +1,7 @@
 """Reading a DOOM-format map out of an IWAD and optional PWADs (with omgifol) into plain records.
 
-Only the map lumps are read (THINGS, LINEDEFS, SIDEDEFS, VERTEXES, SECTORS), never the graphics,
+Only the map lumps are read (THINGS, LINEDEFS, SIDEDEFS, VERTEXES, SECTORS; or, for a UDMF map,
+its TEXTMAP, read by vdsg/doom/udmf.py into the same records), never the graphics,
 so loading a map costs a few milliseconds. The records are plain frozen dataclasses with
 coordinates in map units; nothing downstream touches omgifol. As in the engine, a map found in a
 later WAD replaces the whole map of an earlier one.
@@ -156,6 +157,10 @@ def load_map(iwad: str, map_name: str, pwads: Sequence[str] = ()) -> DoomMap:
     paths = [str(iwad), *(str(p) for p in pwads)]
     for path in reversed(paths):
         lumps = _map_lumps(path, name)
+        if lumps is not None and "TEXTMAP" in lumps:
+            from vdsg.doom.udmf import build_udmf_map
+
+            return build_udmf_map(name, path, lumps["TEXTMAP"].data.decode("latin-1"))
         if lumps is not None:
             return _build_map(name, path, lumps)
     where = ", ".join(f"`{p}`" for p in paths)
@@ -183,7 +188,7 @@ def _map_lumps(path: str, name: str) -> dict[str, omg.Lump] | None:
             return None
         start = len(names) - 1 - names[::-1].index(name)  # the last marker of that name wins
         if start + 1 < len(names) and names[start + 1] == "TEXTMAP":
-            raise WadError(f"map `{name}` in `{path}` is in udmf format, which is not supported")
+            return {"TEXTMAP": omg.Lump(wad.read(start + 1))}
         lumps: dict[str, omg.Lump] = {"_HEADER_": omg.Lump(wad.read(start))}
         for index in range(start + 1, len(names)):
             if names[index] not in MAP_LUMPS or names[index] in lumps:
