@@ -33,3 +33,7 @@ class RecordError(VdsgError):
 
 class ActorError(VdsgError):
     """An actor returned something the referee cannot use (wrong length, not numbers)."""
+
+
+class MemoryFileError(VdsgError):
+    """An evidence memory file is missing, corrupt, of another version, or learned with other units."""
