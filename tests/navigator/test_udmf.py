@@ -133,6 +133,14 @@ def test_the_package_ships_udmf_scenarios():
         assert names[names.index("MAP01") + 1] == "TEXTMAP", path
 
 
+def test_map_names_lists_classic_and_udmf_maps(iwad):
+    from vdsg.doom.wad import map_names
+
+    assert map_names(iwad)[:2] == ["E1M1", "E1M2"] and len(map_names(iwad)) >= 9
+    for path in shipped_scenarios():
+        assert "MAP01" in map_names(path), path
+
+
 @pytest.mark.parametrize("path", shipped_scenarios(), ids=os.path.basename)
 def test_every_shipped_scenario_map_loads_with_a_grid(path):
     doom_map = load_map(path, "MAP01")

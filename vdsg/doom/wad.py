@@ -167,6 +167,25 @@ def load_map(iwad: str, map_name: str, pwads: Sequence[str] = ()) -> DoomMap:
     raise WadError(f"map `{name}` is not in {where}")
 
 
+def map_names(path: str) -> list[str]:
+    """The maps a WAD holds, classic and UDMF alike, in file order (a repeated name once).
+
+    A map is a name of the E1M1 or MAP01 style followed by its first lump (THINGS for a classic
+    map, TEXTMAP for a UDMF one). Only the WAD's directory is read.
+    """
+    wad = _open_wad(str(path))
+    try:
+        names = [entry.name.upper() for entry in wad.entries]
+    finally:
+        wad.basefile.close()
+        wad.basefile = None
+    found: list[str] = []
+    for here, after in zip(names, names[1:]):
+        if MAP_NAME.match(here) and after in ("THINGS", "TEXTMAP") and here not in found:
+            found.append(here)
+    return found
+
+
 def _open_wad(path: str) -> omg.WadIO:
     # WadIO would create an empty WAD at a path that does not exist, so existence is checked first.
     if not os.path.isfile(path):
