@@ -171,8 +171,12 @@ def _what_was_found(exc: UnexpectedInput, text: str) -> str:
 # ----- records -------------------------------------------------------------------------------
 
 
+@lru_cache(maxsize=8)
 def build_udmf_map(name: str, path: str, text: str) -> DoomMap:
-    """A DoomMap from TEXTMAP text (`name` and `path` say where it came from, for errors)."""
+    """A DoomMap from TEXTMAP text (`name` and `path` say where it came from, for errors).
+
+    The records are immutable, so the last few maps read are kept: a bench that plays one scenario
+    episode after episode parses its TEXTMAP once per process, not once per episode."""
     where = f"map `{name}` in `{path}`"
     textmap = parse_textmap(text, f"the textmap of {where}")
     reader = _Reader(where)
