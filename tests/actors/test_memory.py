@@ -153,6 +153,27 @@ def test_a_missing_memory_file_and_a_bad_record(tmp_path):
         EvidenceMemory().learn_from_record(bad)
 
 
+def test_a_record_refused_half_way_leaves_the_memory_as_it_was(tmp_path):
+    memory = EvidenceMemory(horizon_s=0.5)
+    memory.learn_from_record(hand_built(tmp_path / "r.jsonl"))
+    before = memory.to_json()
+    good = [decision(0, QUIET, "EXPLORE"), decision(1, QUIET, "EXPLORE")]
+    path = tmp_path / "two.jsonl"
+    with RecordWriter(path) as record:
+        record.header({"units": vars(FAKE_UNITS), "seed": 1})
+        for line in good:
+            record.write(line)
+        record.write({"type": "summary", "outcome": "timed out"})
+        record.header({"units": vars(FAKE_UNITS), "seed": 2})
+        record.write(decision(0, QUIET, "JUMP"))
+    with pytest.raises(RecordError, match=r"^`.*two.jsonl` decision 0 names an unknown goal `JUMP`$"):
+        memory.learn_from_record(path)
+    other = write_record(tmp_path / "reward.jsonl", [decision(0, QUIET, "EXPLORE", reward=1.0)], {"outcome": "timed out"})
+    with pytest.raises(MemoryFileError, match="gives its return as scenario reward; this memory counts minus damage taken"):
+        memory.learn_from_record(other)
+    assert memory.to_json() == before
+
+
 def test_units_of_another_engine_are_refused(tmp_path):
     memory = EvidenceMemory()
     memory.learn_from_record(hand_built(tmp_path / "r.jsonl"))

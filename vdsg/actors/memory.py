@@ -202,23 +202,35 @@ class EvidenceMemory:
         episodes = _episodes(lines, path)
         if not episodes:
             raise RecordError(f"`{path}` holds no episode (no header line)")
-        decisions = encounters = 0
+        # Everything is checked and split before anything is added, so a record refused half-way
+        # leaves the memory as it was.
+        scale, kind = self.scale, self.return_kind
+        found: list[Encounter] = []
+        decisions = 0
         for header, decision_lines, summary in episodes:
-            scale = Scale.of(header.get("units") or {})
-            if self.scale is None:
-                self.scale = scale
-            elif not self.scale.agrees(scale):
+            try:
+                episode_scale = Scale.of(header.get("units") or {})
+            except MemoryFileError:
+                raise RecordError(f"`{path}` has a header without the engine's units") from None
+            if scale is None:
+                scale = episode_scale
+            elif not scale.agrees(episode_scale):
                 raise MemoryFileError(f"`{path}` was played with other units than this memory holds "
-                                      f"({scale.to_json()} against {self.scale.to_json()})")
-            kind = _return_kind(decision_lines)
-            if self.return_kind is None:
-                self.return_kind = kind
-            elif kind != self.return_kind:
-                raise MemoryFileError(f"`{path}` gives its return as {kind}; this memory counts {self.return_kind}")
-            for enc in encounters_of(decision_lines, summary, scale, self.bands, self.horizon_s, kind):
-                self.evidence.setdefault((enc.situation, enc.goal), Evidence()).add(enc.ret, enc.failed)
-                encounters += 1
+                                      f"({episode_scale.to_json()} against {scale.to_json()})")
+            episode_kind = _return_kind(decision_lines)
+            if kind is None:
+                kind = episode_kind
+            elif episode_kind != kind:
+                raise MemoryFileError(f"`{path}` gives its return as {episode_kind}; this memory counts {kind}")
+            try:
+                found += encounters_of(decision_lines, summary, scale, self.bands, self.horizon_s, kind)
+            except RecordError as exc:
+                raise RecordError(f"`{path}` {exc}") from None
             decisions += len(decision_lines)
+        self.scale, self.return_kind = scale, kind
+        for enc in found:
+            self.evidence.setdefault((enc.situation, enc.goal), Evidence()).add(enc.ret, enc.failed)
+        encounters = len(found)
         self.learned.append({"record": str(path), "head": head, "decisions": decisions, "encounters": encounters})
         return Learned(len(episodes), decisions, encounters)
 
