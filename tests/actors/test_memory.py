@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from tests.runtime.fixtures import ARENA, fake_run
+from tests.runtime.fixtures import fake_run
 from vdsg.actors.memory import (RETURN_MINUS_TAKEN, RETURN_REWARD, EvidenceMemory, Evidence, MemoryActor,
                                 MemoryThresholds, Scale, signature)
 from vdsg.actors.rules import RuleActor
@@ -236,6 +236,10 @@ def test_the_memory_overrides_with_a_stated_cause_only_past_the_thresholds():
                  memory_where(here, {Goal.HEAL: 0.0, Goal.ATTACK: 4.0}, n=23),
                  memory_where(here, {Goal.HEAL: 0.0, Goal.ATTACK: 8.0}, n=23, spread=20.0)):
         assert choice(MemoryActor(FAKE_UNITS, weak).propose(facts, domain), domain) == Goal.HEAL
+    # The thresholds are the caller's: nine encounters are enough when five are asked for.
+    nine = memory_where(here, {Goal.HEAL: -12.0, Goal.ATTACK: 4.1}, n=9)
+    lenient = MemoryActor(FAKE_UNITS, nine, MemoryThresholds(min_encounters=5))
+    assert choice(lenient.propose(facts, domain), domain) == Goal.ATTACK
     # Nothing known about the rules' own choice: no comparison, no override.
     blind = memory_where(here, {Goal.ATTACK: 50.0}, n=23)
     assert choice(MemoryActor(FAKE_UNITS, blind).propose(facts, domain), domain) == Goal.HEAL

@@ -25,7 +25,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 # Hexen special numbers (ZDoom's actionspecials).
-DOOR_CLOSE = 10
 DOOR_OPEN = 11
 DOOR_RAISE = 12
 DOOR_LOCKED_RAISE = 13
