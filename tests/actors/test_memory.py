@@ -14,6 +14,7 @@ from tests.runtime.fixtures import fake_run
 from vdsg.actors.memory import (RETURN_MINUS_TAKEN, RETURN_REWARD, EvidenceMemory, Evidence, MemoryActor,
                                 MemoryThresholds, Scale, signature)
 from vdsg.actors.rules import RuleActor
+from vdsg.audit import audit
 from vdsg.engines.base import Pose
 from vdsg.engines.fake import FAKE_UNITS
 from vdsg.errors import MemoryFileError, RecordError
@@ -294,3 +295,7 @@ def test_a_memory_that_learned_attack_pays_cannot_attack_under_hold_fire(tmp_pat
     assert all("trigger" not in d["masked"]["pressed"] and "trigger" not in d["buttons"]["pressed"]
                for d in held_lines)
     assert any("trigger" in d["masked"]["pressed"] for d in free_lines)
+    # The memory's records are ordinary records: the audit re-derives every decision and passes.
+    for path in (free, held):
+        report = audit(path)
+        assert report.passed, report.problem
