@@ -16,17 +16,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from vdsg.decision import (
-    admit,
-    choose,
-    command_from_json,
-    goal_names,
-    goals_from_names,
-    order_from_json,
-    scores_from_json,
-)
+from vdsg.decision import admit, choose, goal_names, goals_from_names
 from vdsg.record import FORMAT, GENESIS, line_hash, read_lines
-from vdsg.spec import BOOL, Atoms, Goal, apply_mask, mask_command
+from vdsg.record_lines import CHAIN_KEY, DecisionLine, HeaderLine, Line, LineError, SummaryLine, parse_line
+from vdsg.spec import BOOL, Goal, apply_mask, mask_command
 from vdsg.spec.buttons import pressed_names
 
 
@@ -78,14 +71,20 @@ def audit(path: str | Path) -> AuditReport:
                 raise _Bad("not a JSON object") from None
             if not isinstance(entry, dict):
                 raise _Bad("not a JSON object")
-            if entry.get("prev") != prev:
+            if entry.get(CHAIN_KEY) != prev:
                 # One edit to line k leaves k's own `prev` intact and breaks the chain at k + 1.
                 edited = max(1, number - 1)
                 report.first_bad_line = edited
                 report.problem = (f"line {edited} was changed after it was written: line {number} does not carry "
                                   f"its SHA-256 (or line {number}'s `prev` was changed, or a line is missing)")
                 return report
-            _check_entry(entry, number, report)
+            if number == 1:
+                _check_format(entry)
+            try:
+                typed = parse_line(entry)
+            except LineError as exc:
+                raise _Bad(f"malformed {entry.get('type')} line: {exc}") from None
+            _check_line(typed, number, report)
         except _Bad as bad:
             report.first_bad_line = number
             report.problem = str(bad)
@@ -99,49 +98,62 @@ def audit(path: str | Path) -> AuditReport:
     return report
 
 
-def _check_entry(entry: dict[str, Any], number: int, report: AuditReport) -> None:
-    kind = entry.get("type")
+def _check_format(entry: dict[str, Any]) -> None:
+    """The first line names the format; a record of another format is refused before its fields are read."""
+    if entry.get("type") != "header":
+        raise _Bad(f"the first line is not a `{FORMAT}` header")
+    found = entry.get("format")
+    if found != FORMAT:
+        raise _Bad(f"the record is of format `{found}`; this audit reads `{FORMAT}` only")
+
+
+def _check_line(line: Line, number: int, report: AuditReport) -> None:
     if number == 1:
-        if kind != "header" or entry.get("format") != FORMAT:
+        if not isinstance(line, HeaderLine):  # INVARIANT: _check_format saw a header
             raise _Bad(f"the first line is not a `{FORMAT}` header")
         return
+    if isinstance(line, HeaderLine):
+        raise _Bad("a second header")
     if report.has_summary:
         raise _Bad("a line after the summary")
-    if kind == "decision":
-        _check_decision(entry)
+    if isinstance(line, DecisionLine):
+        _check_decision(line)
         report.decisions += 1
-    elif kind in ("intake", "note"):
-        report.events += 1
-    elif kind == "summary":
+    elif isinstance(line, SummaryLine):
         report.has_summary = True
-    else:
-        raise _Bad(f"unknown line type `{kind}`")
+    else:  # intake and note lines: events, read through their classes, checked for form only
+        report.events += 1
 
 
-def _check_decision(d: dict[str, Any]) -> None:
-    atoms = Atoms.from_json(d["atoms"])
-    orders = [order_from_json(o) for o in d["orders"]]
+def _check_decision(d: DecisionLine) -> None:
+    atoms = d.atoms
+    try:
+        orders = d.spec_orders()
+    except (KeyError, ValueError) as exc:
+        raise _Bad(f"malformed decision line: an order the spec cannot name ({exc})") from None
     admission = admit(atoms, orders)
-    if goals_from_names(d["A"]) != admission.admissible:
-        raise _Bad(f"A(s) recorded as {d['A']} but the atoms give {goal_names(admission.admissible)}")
-    recorded = [(r["order"], r["status"], r.get("reason")) for r in d["receipts"]]
+    if goals_from_names(d.admissible) != admission.admissible:
+        raise _Bad(f"A(s) recorded as {list(d.admissible)} but the atoms give {goal_names(admission.admissible)}")
+    recorded = [(r.order, r.status, r.reason) for r in d.receipts]
     expected = [(r.order, r.status.value, r.reason) for r in admission.receipts]
     if recorded != expected:
         raise _Bad(f"receipts recorded as {recorded} but the preconditions give {expected}")
-    domain = goals_from_names(d["A_O"])
+    domain = goals_from_names(d.domain)
     if not domain <= admission.admissible:
         raise _Bad("A_O(s) is not inside A(s)")
-    if domain != admission.domain or bool(d["met"]) != admission.met:
-        raise _Bad(f"A_O(s) recorded as {d['A_O']} but the spec gives {goal_names(admission.domain)}")
-    goal = Goal[d["goal"]]
+    if domain != admission.domain or d.met != admission.met:
+        raise _Bad(f"A_O(s) recorded as {list(d.domain)} but the spec gives {goal_names(admission.domain)}")
+    goal = Goal[d.goal]
     if goal not in domain:
-        raise _Bad(f"the executed goal {goal.name} is outside the domain {d['A_O']}")
-    if choose(admission, scores_from_json(d["scores"])) != goal:
+        raise _Bad(f"the executed goal {goal.name} is outside the domain {list(d.domain)}")
+    if len(d.scores) != len(Goal):
+        raise _Bad(f"{len(d.scores)} scores recorded; the spec has {len(Goal)} goals")
+    if choose(admission, d.scores) != goal:
         raise _Bad(f"the executed goal {goal.name} is not what spec.select picks from the recorded scores")
-    buttons = command_from_json(d["buttons"])
+    buttons = d.command()
     masked = mask_command(buttons, atoms, orders)
-    if pressed_names(masked.pressed) != list(d["masked"]["pressed"]) or masked.turn_deg != d["masked"]["turn_deg"]:
-        raise _Bad(f"buttons after the mask recorded as {d['masked']} but the mask gives {pressed_names(masked.pressed)}")
+    if pressed_names(masked.pressed) != list(d.masked.pressed) or masked.turn_deg != d.masked.turn_deg:
+        raise _Bad(f"buttons after the mask recorded as {d.masked.to_json()} but the mask gives {pressed_names(masked.pressed)}")
     final = apply_mask(BOOL, buttons.pressed, atoms, orders)
     leaked = [name for name, on, gone in zip(pressed_names(tuple([True] * len(final))), final, admission.removed) if on and gone]
     if leaked:  # INVARIANT: l_final_mask — cannot happen when the line above holds

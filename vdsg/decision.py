@@ -1,4 +1,4 @@
-"""One admission step through the spec, and its record line (written by the referee, read by the audit).
+"""One admission step through the spec (the record line it leads to is vdsg/record_lines.py DecisionLine).
 
 `admit` is the only place the runtime asks the contract about a decision: A(s), receipts, A_O(s) or
 the fallback, and the actor's choice through spec.select. It calls spec functions and nothing else.
@@ -7,32 +7,28 @@ the fallback, and the actor's choice through spec.select. It calls spec function
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any, Mapping, Sequence
+from typing import TYPE_CHECKING, Sequence
 
-from vdsg.record import decode_number, encode_number
 from vdsg.spec import (
     BOOL,
     GOALS,
     NO_GOAL,
-    NO_WEAPON,
     Atoms,
     Goal,
-    Kind,
     Order,
     Receipt,
-    Weapon,
     applicable,
     combined_removes,
-    describe,
     members,
     narrow,
     orders_met,
     receipt,
     select,
-    weapon_name,
 )
-from vdsg.spec.buttons import from_names, pressed_names
-from vdsg.spec.mask import ButtonVector, MaskedCommand, mask_command
+from vdsg.spec.mask import MaskedCommand, mask_command
+
+if TYPE_CHECKING:
+    from vdsg.record_lines import DecisionLine
 
 
 @dataclass(frozen=True)
@@ -67,27 +63,7 @@ def choose(admission: Admission, scores: Sequence[float]) -> Goal:
     return Goal(chosen)
 
 
-# --- orders in the record ------------------------------------------------------------------------
-
-
-def order_to_json(order: Order, order_id: int | None = None, text: str | None = None) -> dict:
-    return {
-        "id": order_id,
-        "text": text if text is not None else describe(order),
-        "kind": Kind(order.kind).name.lower(),
-        "goal": None if order.goal == NO_GOAL else Goal(order.goal).name,
-        "weapon": None if order.weapon == NO_WEAPON else weapon_name(order.weapon),
-    }
-
-
-def order_from_json(data: Mapping[str, Any]) -> Order:
-    try:
-        kind = Kind[str(data["kind"]).upper()]
-        goal = NO_GOAL if data["goal"] is None else Goal[str(data["goal"])]
-        weapon = NO_WEAPON if data["weapon"] is None else Weapon[str(data["weapon"]).upper().replace(" ", "_")]
-    except (KeyError, TypeError) as exc:
-        raise ValueError(f"unknown order field {exc}") from None
-    return Order(kind, int(goal), int(weapon))
+# --- goals by name, and the command a decision line executes -------------------------------------
 
 
 def goal_names(goals: frozenset[Goal]) -> list[str]:
@@ -101,23 +77,6 @@ def goals_from_names(names: Sequence[str]) -> frozenset[Goal]:
         raise ValueError(f"unknown goal {exc}") from None
 
 
-def scores_to_json(scores: Sequence[float]) -> list:
-    return [encode_number(float(s)) for s in scores]
-
-
-def scores_from_json(values: Sequence[Any]) -> tuple[float, ...]:
-    return tuple(decode_number(v) for v in values)
-
-
-def command_to_json(command: ButtonVector | MaskedCommand) -> dict:
-    return {"pressed": pressed_names(command.pressed), "turn_deg": command.turn_deg}
-
-
-def command_from_json(data: Mapping[str, Any]) -> ButtonVector:
-    turn = data.get("turn_deg")
-    return ButtonVector(tuple(bool(x) for x in from_names(data["pressed"])), None if turn is None else float(turn))
-
-
-def replay_command(line: Mapping[str, Any], atoms: Atoms, orders: Sequence[Order]) -> MaskedCommand:
+def replay_command(line: "DecisionLine", atoms: Atoms, orders: Sequence[Order]) -> MaskedCommand:
     """The command a decision line says to execute: its actuator buttons, parsed back and masked."""
-    return mask_command(command_from_json(line["buttons"]), atoms, orders)
+    return mask_command(line.command(), atoms, orders)

@@ -13,7 +13,6 @@ from __future__ import annotations
 import errno
 import hashlib
 import json
-import math
 import os
 import time
 from dataclasses import dataclass
@@ -23,9 +22,9 @@ from typing import Any, Mapping
 
 from vdsg import __version__
 from vdsg.errors import RecordError
+from vdsg.record_lines import FORMAT, Line, parse_line
 
 GENESIS = hashlib.sha256(b"").hexdigest()
-FORMAT = "vdsg-record/1"
 
 
 def spec_hash() -> str:
@@ -38,23 +37,13 @@ def spec_hash() -> str:
     return digest.hexdigest()
 
 
+def header_identity() -> dict[str, str]:
+    """The header's first fields: the record format, the vdsg version, the spec's hash."""
+    return {"format": FORMAT, "version": __version__, "spec_hash": spec_hash()}
+
+
 def line_hash(line: bytes) -> str:
     return hashlib.sha256(line).hexdigest()
-
-
-def encode_number(x: float) -> Any:
-    """JSON has no NaN or infinity: write them as strings a reader turns back."""
-    if isinstance(x, float) and not math.isfinite(x):
-        return "nan" if math.isnan(x) else ("inf" if x > 0 else "-inf")
-    return x
-
-
-def decode_number(x: Any) -> float:
-    if isinstance(x, str):
-        return float(x)
-    if isinstance(x, bool) or not isinstance(x, (int, float)):
-        raise ValueError(f"`{x!r}` is not a number")
-    return float(x)
 
 
 def default_path(root: Path = Path("runs")) -> Path:
@@ -86,16 +75,15 @@ class RecordWriter:
         except OSError as exc:
             raise RecordError(f"cannot write a record at `{self.path}`: {exc.strerror or exc}") from None
 
-    def header(self, fields: Mapping[str, Any]) -> bytes:
-        body = {"type": "header", "format": FORMAT, "version": __version__, "spec_hash": spec_hash()}
-        body.update(fields)
-        return self.write(body)
+    def write(self, line: Line | Mapping[str, Any]) -> bytes:
+        """Append one line (with its `prev`), flush it, and return exactly the bytes written.
 
-    def write(self, body: Mapping[str, Any]) -> bytes:
-        """Append one line (with its `prev`), flush it, and return exactly the bytes written."""
+        A typed line (vdsg/record_lines.py) is written as it is; a plain mapping is first read through
+        its line class, so nothing that is not a line of the format reaches the record (LineError)."""
         if self._file is None:
             raise RecordError(f"the record `{self.path}` is closed")
-        entry = dict(body)
+        typed = line if isinstance(line, Line) else parse_line(dict(line))
+        entry = typed.to_json()
         entry["prev"] = self._prev
         data = json.dumps(entry, separators=(",", ":"), allow_nan=False).encode()
         try:

@@ -20,19 +20,23 @@ from vdsg.actuator import Actuator
 from vdsg.atoms_from_facts import atoms_from_facts
 from vdsg.console import Console
 from vdsg.damage import DamageLedger
-from vdsg.decision import (
-    admit,
-    choose,
-    command_to_json,
-    goal_names,
-    order_to_json,
-    replay_command,
-    scores_to_json,
-)
+from vdsg.decision import admit, choose, goal_names, replay_command
 from vdsg.engines.base import Engine, Observation, Outcome
 from vdsg.errors import ActorError, EngineError, RecordError
 from vdsg.facts import Facts
-from vdsg.record import RecordWriter
+from vdsg.record import RecordWriter, header_identity
+from vdsg.record_lines import (
+    CommandEntry,
+    DecisionLine,
+    HeaderLine,
+    IntakeLine,
+    Line,
+    OrderEntry,
+    PoseEntry,
+    ReceiptEntry,
+    SummaryLine,
+    VitalsEntry,
+)
 from vdsg.spec import Order, Status, mask_command
 from vdsg.spec.buttons import Button
 
@@ -135,11 +139,10 @@ class Referee:
                     if event.verdict == "cancelled":
                         self.console.say(time_s, f"order {cancelled_sentence(clause)}")
                         self.console.forget_receipt(clause)
-                self._write({
-                    "type": "intake", "n": n, "verdict": event.verdict, "text": event.text,
-                    "detail": event.detail,
-                    "orders": [order_to_json(o, i, t) for i, t, o in event.orders],
-                })
+                self._write(IntakeLine(
+                    n=n, verdict=event.verdict, text=event.text, detail=event.detail,
+                    orders=tuple(OrderEntry.of(o, i, t) for i, t, o in event.orders),
+                ))
 
     # --- the loop ------------------------------------------------------------------------------
 
@@ -194,34 +197,33 @@ class Referee:
                 if said:
                     self.console.say(obs.tic / self.engine.units.tics_per_second, said, event="sense", sense=sense.name)
                 readings[sense.name] = reading
-        line = {
-            "type": "decision",
-            "n": self._decisions,
-            "tic": obs.tic,
-            "atoms": atoms.to_json(),
-            "A": goal_names(admission.admissible),
-            "orders": [order_to_json(o, i, t) for i, t, o in standing],
-            "receipts": [r.to_json() for r in admission.receipts],
-            "met": admission.met,
-            "A_O": goal_names(admission.domain),
-            "actor": self.actor.name,
-            "scores": scores_to_json(proposal.scores),
-            "goal": goal.name,
-            "reason": reason,
-            "target": act.target,
-            "route": act.detail,
-            "buttons": command_to_json(act.command),
-            "pose": {"x": round(obs.pose.x, 2), "y": round(obs.pose.y, 2), "angle_deg": round(obs.pose.angle_deg, 2)},
-            "vitals": {"health": obs.health, "armour": obs.armour},
-            "facts": facts.to_json(),
-        }
-        if hit is not None:
-            line["damage"] = hit.to_json()
-        if readings:
-            line["senses"] = readings
-        line["masked"] = command_to_json(mask_command(act.command, atoms, orders))
+        line = DecisionLine(
+            n=self._decisions,
+            tic=obs.tic,
+            atoms=atoms,
+            admissible=tuple(goal_names(admission.admissible)),
+            orders=tuple(OrderEntry.of(o, i, t) for i, t, o in standing),
+            receipts=tuple(ReceiptEntry(r.order, r.status.value, r.reason) for r in admission.receipts),
+            met=admission.met,
+            domain=tuple(goal_names(admission.domain)),
+            actor=self.actor.name,
+            scores=tuple(float(x) for x in proposal.scores),
+            goal=goal.name,
+            reason=reason,
+            target=act.target,
+            route=act.detail,
+            buttons=CommandEntry.of(act.command),
+            pose=PoseEntry(round(obs.pose.x, 2), round(obs.pose.y, 2), round(obs.pose.angle_deg, 2)),
+            vitals=VitalsEntry(obs.health, obs.armour),
+            facts=facts.to_json(),
+            damage=None if hit is None else hit.to_json(),
+            senses=readings or None,
+            masked=CommandEntry.of(mask_command(act.command, atoms, orders)),
+        )
         written = self._write(line)
-        command = replay_command(json.loads(written), atoms, orders)
+        # What the record says ran is what ran: the command is parsed back from the bytes written.
+        body = json.loads(written)
+        command = replay_command(DecisionLine.from_json(body), atoms, orders)
         if command.pressed[Button.TRIGGER]:
             self._triggers += 1
         self._last_goal = goal.name
@@ -229,20 +231,22 @@ class Referee:
         self.console.decision(time_s, goal.name, reason, " ".join(x for x in (act.target, act.detail) if x),
                               admission.receipts, key=act.key)
         for hook in self.hooks.on_decision:
-            hook(obs, facts, line)
+            hook(obs, facts, body)  # the line as written (scores as in the record: null where not finite)
         return command
 
     # --- record --------------------------------------------------------------------------------
 
-    def _write(self, body: dict) -> bytes:
+    def _write(self, line: Line) -> bytes:
         if self.record is not None:
-            return self.record.write(body)
-        return json.dumps(body, separators=(",", ":"), allow_nan=False).encode()
+            return self.record.write(line)
+        return json.dumps(line.to_json(), separators=(",", ":"), allow_nan=False).encode()
 
     def _write_header(self, seed: int, initial_orders: Sequence[str]) -> None:
         if self.record is None:
             return
         fields = {
+            "type": "header",
+            **header_identity(),
             "engine": self.engine.describe(),
             "units": vars(self.engine.units),
             "seed": seed,
@@ -254,7 +258,8 @@ class Referee:
             "max_decisions": self.max_decisions,
         }
         fields.update(self.header)
-        self.record.header(fields)
+        # Through from_json, so a lane's header entry that is not a field of the format is named.
+        self.record.write(HeaderLine.from_json(fields))
 
     def _finish(self, outcome: Outcome, obs: Observation | None, error: str | None) -> dict:
         units = self.engine.units
@@ -280,7 +285,7 @@ class Referee:
         if self.record is not None:
             summary["record"] = str(self.record.path)
             try:
-                self.record.write(summary)
+                self.record.write(SummaryLine.from_json(summary))
                 # No line follows the summary to carry its hash: the head is said instead, so a
                 # copy kept elsewhere (the console, a bench's JSON) covers the last line too.
                 summary["record_head"] = self.record.head

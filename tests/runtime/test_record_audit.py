@@ -9,9 +9,26 @@ import pytest
 
 from vdsg.audit import audit
 from vdsg.errors import RecordError
-from vdsg.record import GENESIS, RecordWriter, line_hash
+from vdsg.record import GENESIS, RecordWriter, header_identity, line_hash
+from vdsg.record_lines import HeaderLine, NoteLine
 
 from .fixtures import fake_run
+
+
+def header_line() -> HeaderLine:
+    return HeaderLine(**header_identity(), engine={"engine": "test"}, units={}, seed=1, orders=(), actor="none",
+                      stages=(), max_decisions=None)
+
+
+def rechain(path, lines) -> None:
+    """Write edited lines back with a consistent chain (a forger who rewrites every hash)."""
+    out, prev = [], GENESIS
+    for body in lines:
+        body["prev"] = prev
+        data = json.dumps(body, separators=(",", ":")).encode()
+        out.append(data)
+        prev = line_hash(data)
+    path.write_bytes(b"\n".join(out) + b"\n")
 
 
 def test_every_line_carries_the_hash_of_the_one_before(tmp_path):
@@ -72,15 +89,15 @@ def test_goal_outside_the_domain_is_named(tmp_path):
 def test_a_full_disk_is_a_clear_error_and_keeps_what_was_written(tmp_path, monkeypatch):
     path = tmp_path / "r.jsonl"
     writer = RecordWriter(path)
-    writer.header({"engine": {"engine": "test"}})
-    writer.write({"type": "note", "text": "one"})
+    writer.write(header_line())
+    writer.write(NoteLine("one"))
 
     def full(*_):
         raise OSError(errno.ENOSPC, "No space left on device")
 
     monkeypatch.setattr(writer._file, "write", full)
     with pytest.raises(RecordError, match="disk full"):
-        writer.write({"type": "note", "text": "two"})
+        writer.write(NoteLine("two"))
     writer.close()
     assert len(path.read_bytes().splitlines()) == 2
     assert audit(path).passed
@@ -117,3 +134,31 @@ def test_the_console_prints_the_head_beside_the_record(tmp_path):
 
     summary, path = fake_run(tmp_path, max_decisions=5)
     assert f"record: {path} (head SHA-256 {summary['record_head']})" in format_summary(summary)
+
+
+def test_a_record_of_another_format_is_refused_in_one_line(tmp_path):
+    _, path = fake_run(tmp_path, max_decisions=5)
+    lines = [json.loads(l) for l in path.read_text().splitlines()]
+    lines[0]["format"] = "vdsg-record/1"
+    rechain(path, lines)
+    report = audit(path)
+    assert report.first_bad_line == 1
+    assert report.problem == "the record is of format `vdsg-record/1`; this audit reads `vdsg-record/2` only"
+
+
+@pytest.mark.parametrize("edit, named", [
+    (lambda d: d.pop("tic"), "`tic` is missing"),
+    (lambda d: d.update(extra=1), "`extra` is not a field of a decision line"),
+    (lambda d: d.update(met="yes"), "`met` is not a boolean"),
+    (lambda d: d["buttons"]["pressed"].append("jump"), "`buttons.pressed["),
+    (lambda d: d.update(scores=[None] * len(d["scores"])), "`scores[0]` is null but `scores_nonfinite` gives no value"),
+])
+def test_a_malformed_decision_line_is_named_by_its_field(tmp_path, edit, named):
+    _, path = fake_run(tmp_path, max_decisions=8)
+    lines = [json.loads(l) for l in path.read_text().splitlines()]
+    n = next(i for i, l in enumerate(lines) if l["type"] == "decision")
+    edit(lines[n])
+    rechain(path, lines)
+    report = audit(path)
+    assert report.first_bad_line == n + 1
+    assert report.problem.startswith("malformed decision line: ") and named in report.problem

@@ -85,15 +85,14 @@ def test_the_random_actor_stays_inside_the_domain(tmp_path):
 
 def test_the_executed_buttons_are_the_recorded_ones(tmp_path):
     """What ran was parsed back from the line: masked buttons equal the mask of the recorded buttons."""
-    from vdsg.decision import command_from_json, order_from_json
-    from vdsg.spec import Atoms, mask_command
+    from vdsg.record_lines import DecisionLine
+    from vdsg.spec import mask_command
     from vdsg.spec.buttons import pressed_names
 
     _, path = fake_run(tmp_path, ["hold fire"], max_decisions=60)
     for r in decisions(path):
-        atoms = Atoms.from_json(r["atoms"])
-        orders = [order_from_json(o) for o in r["orders"]]
-        masked = mask_command(command_from_json(r["buttons"]), atoms, orders)
+        line = DecisionLine.from_json(r)
+        masked = mask_command(line.command(), line.atoms, line.spec_orders())
         assert pressed_names(masked.pressed) == r["masked"]["pressed"]
 
 
