@@ -254,7 +254,7 @@ class CommandEntry(Entry):
     """Buttons held for one decision, and the turn asked for."""
 
     pressed: tuple[str, ...] = json_field(array(one_of(BUTTON_NAMES)), doc="the buttons held, by name")
-    turn_deg: float | None = json_field(nullable(NUMBER), doc="the turn asked for, degrees, counter-clockwise positive")
+    turn_deg: float | None = json_field(nullable(NUMBER), doc="the whole turn over the decision, degrees, positive = counter-clockwise (null: no turn)")
 
     @staticmethod
     def of(command: ButtonVector | MaskedCommand) -> "CommandEntry":
@@ -269,9 +269,9 @@ class CommandEntry(Entry):
 class PoseEntry(Entry):
     """Where the player stood, in the engine's own length unit (header `units.length_unit`)."""
 
-    x: float = json_field(NUMBER, doc="map x, engine length units")
-    y: float = json_field(NUMBER, doc="map y, engine length units")
-    angle_deg: float = json_field(NUMBER, doc="facing, degrees")
+    x: float = json_field(NUMBER, doc="map x (east), engine length units")
+    y: float = json_field(NUMBER, doc="map y (north), engine length units")
+    angle_deg: float = json_field(NUMBER, doc="facing, degrees counter-clockwise from east, in [0, 360)")
 
 
 @dataclass(frozen=True)
