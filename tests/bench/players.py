@@ -17,7 +17,8 @@ from vdsg.console import Console
 from vdsg.engines.fake import FakeEngine, Thing
 from vdsg.errors import EngineError
 from vdsg.intake.desk import Desk
-from vdsg.record import RecordWriter
+from vdsg.record import RecordWriter, header_identity
+from vdsg.record_lines import HeaderLine
 from vdsg.referee import Referee
 from vdsg.engines.fake_situation import FakeSituation
 
@@ -76,7 +77,8 @@ def play_dying_worker(episode) -> dict:
     """Seed 2 kills its own worker process after its record's header is written."""
     if episode.seed == 2:
         with RecordWriter(Path(episode.record_path)) as record:
-            record.header({"engine": "fake"})
+            record.write(HeaderLine(**header_identity(), engine={"engine": "fake"}, units={}, seed=episode.seed,
+                                    orders=(), actor="none", stages=(), max_decisions=None))
         os._exit(7)
     return play_fake(episode)
 
