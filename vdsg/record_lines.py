@@ -34,16 +34,25 @@ CHAIN_KEY = "prev"  # written by RecordWriter on every line: the SHA-256 of the 
 class LineError(RecordError):
     """A record line that does not match its type: names the field (a dotted path) and the problem."""
 
-    def __init__(self, where: str, problem: str) -> None:
-        self.field = where
+    def __init__(self, where: str | int | tuple = (), problem: str = "") -> None:
+        # The path is built only when an error climbs out of a nested value (`within`), so reading a
+        # well-formed line formats no path at all.
+        self.path: tuple = where if isinstance(where, tuple) else (where,)
         self.problem = problem
-        super().__init__(f"`{where}` {problem}")
+        super().__init__(problem)
 
+    def within(self, key: str | int) -> "LineError":
+        return LineError((key, *self.path), self.problem)
 
-def _at(where: str, key: str | int) -> str:
-    if isinstance(key, int):
-        return f"{where}[{key}]"
-    return f"{where}.{key}" if where else key
+    @property
+    def field(self) -> str:
+        out = ""
+        for part in self.path:
+            out += f"[{part}]" if isinstance(part, int) else (f".{part}" if out else part)
+        return out
+
+    def __str__(self) -> str:
+        return f"`{self.field}` {self.problem}"
 
 
 # --- codecs: one JSON kind each, its check, its encoding and its schema --------------------------
@@ -65,16 +74,16 @@ def _is_number(v: Any) -> bool:
 
 
 def _expect(test: Callable[[Any], bool], what: str) -> Callable[[Any, str], Any]:
-    def read(value: Any, where: str) -> Any:
+    def read(value: Any) -> Any:
         if not test(value):
-            raise LineError(where, f"is not {what} (got `{value!r}`)")
+            raise LineError((), f"is not {what} (got `{value!r}`)")
         return value
     return read
 
 
-def _finite_number(value: Any, where: str) -> Any:
+def _finite_number(value: Any) -> Any:
     if not _is_number(value) or (isinstance(value, float) and not math.isfinite(value)):
-        raise LineError(where, f"is not a finite number (got `{value!r}`)")
+        raise LineError((), f"is not a finite number (got `{value!r}`)")
     return value
 
 
@@ -83,15 +92,15 @@ NUMBER = Codec({"type": "number"}, _finite_number)
 STRING = Codec({"type": "string"}, _expect(lambda v: isinstance(v, str), "a string"))
 BOOLEAN = Codec({"type": "boolean"}, _expect(lambda v: isinstance(v, bool), "a boolean"))
 OBJECT = Codec({"type": "object"}, _expect(lambda v: isinstance(v, dict), "a JSON object"))
-ANY = Codec({}, lambda value, where: value)
+ANY = Codec({}, lambda value: value)
 SHA256 = Codec({"type": "string", "pattern": "^[0-9a-f]{64}$"},
                _expect(lambda v: isinstance(v, str) and len(v) == 64 and all(c in "0123456789abcdef" for c in v),
                        "a SHA-256 in hex"))
 
 
 def nullable(inner: Codec) -> Codec:
-    def read(value: Any, where: str) -> Any:
-        return None if value is None else inner.read(value, where)
+    def read(value: Any) -> Any:
+        return None if value is None else inner.read(value)
     return Codec({"anyOf": [inner.schema, {"type": "null"}]}, read,
                  lambda value: None if value is None else inner.write(value))
 
@@ -103,25 +112,43 @@ def one_of(values: Sequence[str]) -> Codec:
 
 
 def array(inner: Codec) -> Codec:
-    def read(value: Any, where: str) -> tuple:
+    def read(value: Any) -> tuple:
         if not isinstance(value, list):
-            raise LineError(where, f"is not a list (got `{value!r}`)")
-        return tuple(inner.read(item, _at(where, i)) for i, item in enumerate(value))
+            raise LineError((), f"is not a list (got `{value!r}`)")
+        try:
+            return tuple(map(inner.read, value))
+        except LineError as exc:
+            bad = next(i for i, item in enumerate(value) if not _reads(inner, item))
+            raise exc.within(bad) from None
     return Codec({"type": "array", "items": inner.schema}, read, lambda value: [inner.write(v) for v in value])
 
 
+def _reads(codec: Codec, value: Any) -> bool:
+    try:
+        codec.read(value)
+    except LineError:
+        return False
+    return True
+
+
 def mapping(inner: Codec) -> Codec:
-    def read(value: Any, where: str) -> dict:
+    def read(value: Any) -> dict:
         if not isinstance(value, dict):
-            raise LineError(where, f"is not a JSON object (got `{value!r}`)")
-        return {k: inner.read(v, _at(where, k)) for k, v in value.items()}
+            raise LineError((), f"is not a JSON object (got `{value!r}`)")
+        out = {}
+        for k, v in value.items():
+            try:
+                out[k] = inner.read(v)
+            except LineError as exc:
+                raise exc.within(k) from None
+        return out
     return Codec({"type": "object", "additionalProperties": inner.schema}, read,
                  lambda value: {k: inner.write(v) for k, v in value.items()})
 
 
 def entry(cls: type["Entry"]) -> Codec:
     """A nested object whose keys are exactly an Entry class's fields."""
-    return Codec({"$ref": f"#/$defs/{cls.__name__}"}, lambda value, where: cls.from_json(value, where),
+    return Codec({"$ref": f"#/$defs/{cls.__name__}"}, cls.from_json,
                  lambda value: value.to_json())
 
 
@@ -154,21 +181,24 @@ class Entry:
         return {key for _, key, _, _, _ in cls._spec()} | set(cls.EXTRA_KEYS)
 
     @classmethod
-    def _read_fields(cls, data: Any, where: str, skip: Sequence[str] = ()) -> dict[str, Any]:
+    def _read_fields(cls, data: Any, skip: Sequence[str] = ()) -> dict[str, Any]:
         if not isinstance(data, dict):
-            raise LineError(where or "line", f"is not a JSON object (got `{data!r}`)")
+            raise LineError((), f"is not a JSON object (got `{data!r}`)")
         known = cls._known_keys() | set(skip)
         for key in data:
             if key not in known:
-                raise LineError(_at(where, key), f"is not a field of {cls._what()}")
+                raise LineError(key, f"is not a field of {cls._what()}")
         values: dict[str, Any] = {}
         for name, key, codec, optional, _ in cls._spec():
             if key not in data:
                 if not optional:
-                    raise LineError(_at(where, key), f"is missing from {cls._what()}")
+                    raise LineError(key, f"is missing from {cls._what()}")
                 values[name] = None
                 continue
-            values[name] = codec.read(data[key], _at(where, key))
+            try:
+                values[name] = codec.read(data[key])
+            except LineError as exc:
+                raise exc.within(key) from None
         return values
 
     @classmethod
@@ -176,8 +206,8 @@ class Entry:
         return f"a {cls.__name__}"
 
     @classmethod
-    def from_json(cls, data: Any, where: str = "") -> Any:
-        return cls(**cls._read_fields(data, where))
+    def from_json(cls, data: Any) -> Any:
+        return cls(**cls._read_fields(data))
 
     def to_json(self) -> dict:
         out: dict[str, Any] = {}
@@ -282,20 +312,20 @@ class VitalsEntry(Entry):
     armour: float | None = json_field(nullable(NUMBER), doc="armour, engine points (null where the engine has none)")
 
 
-def _read_atoms(value: Any, where: str) -> Atoms:
+def _read_atoms(value: Any) -> Atoms:
     if not isinstance(value, dict):
-        raise LineError(where, f"is not a JSON object (got `{value!r}`)")
+        raise LineError((), f"is not a JSON object (got `{value!r}`)")
     known = set(BOOLEAN_ATOMS) | {"carried", "in_hand"}
     for key in value:
         if key not in known:
-            raise LineError(_at(where, key), "is not an atom")
+            raise LineError(key, "is not an atom")
     for key in known:
         if key not in value:
-            raise LineError(_at(where, key), "is missing from the atoms")
+            raise LineError(key, "is missing from the atoms")
     try:
         return Atoms.from_json(value)
     except (ValueError, TypeError) as exc:
-        raise LineError(where, f"are malformed: {exc}") from None
+        raise LineError((), f"are malformed: {exc}") from None
 
 
 ATOMS = Codec({"type": "object",
@@ -307,7 +337,7 @@ ATOMS = Codec({"type": "object",
 
 # A score as written: a number, or null where the score is not finite (its value in scores_nonfinite).
 SCORE_SLOTS = Codec({"type": "array", "items": {"type": ["number", "null"]}},
-                    lambda value, where: value, lambda value: value)
+                    lambda value: value, lambda value: value)
 NONFINITE_SCHEMA = {
     "type": "array",
     "items": {"type": "object", "properties": {"index": {"type": "integer", "minimum": 0},
@@ -393,10 +423,12 @@ class Line(Entry):
         return f"a {cls.TYPE} line"
 
     @classmethod
-    def from_json(cls, data: Any, where: str = "") -> Any:
-        if isinstance(data, dict) and data.get("type") != cls.TYPE:
+    def from_json(cls, data: Any) -> Any:
+        if not isinstance(data, dict):
+            raise LineError("line", "is not a JSON object")
+        if data.get("type") != cls.TYPE:
             raise LineError("type", f"is `{data.get('type')}`, not `{cls.TYPE}`")
-        return cls(**cls._read_fields(data, where, skip=("type", CHAIN_KEY)))
+        return cls(**cls._read_fields(data, skip=("type", CHAIN_KEY)))
 
     def to_json(self) -> dict:
         return {"type": self.TYPE, **super().to_json()}
@@ -476,8 +508,8 @@ class DecisionLine(Line):
     EXTRA_KEYS: ClassVar[tuple[str, ...]] = ("scores_nonfinite",)
 
     @classmethod
-    def from_json(cls, data: Any, where: str = "") -> "DecisionLine":
-        line = super().from_json(data, where)
+    def from_json(cls, data: Any) -> "DecisionLine":
+        line = super().from_json(data)
         scores = scores_from_json(data["scores"], data.get("scores_nonfinite"))
         object.__setattr__(line, "scores", scores)
         return line
