@@ -10,6 +10,7 @@ import duckdb
 import jsonschema
 import pandas as pd
 import pytest
+from hypothesis import given, settings
 
 from vdsg.actors.base import Proposal
 from vdsg.audit import audit
@@ -17,6 +18,7 @@ from vdsg.decision import admit, choose
 from vdsg.record_lines import (
     LINE_TYPES,
     LineError,
+    OrderEntry,
     load_schema,
     parse_line,
     record_schema,
@@ -25,6 +27,7 @@ from vdsg.record_lines import (
 )
 from vdsg.spec import GOALS, Atoms
 
+from tests import strategies
 from .fixtures import fake_run
 
 
@@ -158,3 +161,19 @@ def test_a_short_wolf_record_validates(tmp_path):
     lines = validate_record(path)
     assert lines[0]["engine"]["engine"].startswith("wolf") and summary["decisions"] > 0
     assert audit(path).passed
+
+
+@settings(max_examples=300, deadline=None)
+@given(atoms=strategies.atoms(), standing=strategies.order_sets(), scores=strategies.scores())
+def test_any_scores_and_orders_come_back_from_the_json_text_and_decide_the_same(atoms, standing, scores):
+    """Through the JSON text and back, every score is the same double (NaN, ±inf and -0.0 included)
+    and every order the same order, so the audit re-derives exactly the goal spec.select executed."""
+    slots, nonfinite = scores_to_json(scores)
+    text = json.dumps({"scores": slots, "scores_nonfinite": nonfinite}, allow_nan=False)
+    data = json.loads(text)
+    back = scores_from_json(data["scores"], data["scores_nonfinite"])
+    assert [repr(a) for a in back] == [repr(float(b)) for b in scores]
+    entries = [OrderEntry.from_json(json.loads(json.dumps(OrderEntry.of(o, i).to_json()))) for i, o in enumerate(standing)]
+    orders = [e.order() for e in entries]
+    assert orders == list(standing)
+    assert choose(admit(atoms, orders), back) == choose(admit(atoms, list(standing)), scores)
