@@ -61,6 +61,16 @@ _EXPORTS: dict[str, str] = {
     "default_path": "vdsg.record",
     "audit": "vdsg.audit",
     "AuditReport": "vdsg.audit",
+    "DecisionLine": "vdsg.record_lines",
+    "HeaderLine": "vdsg.record_lines",
+    "IntakeLine": "vdsg.record_lines",
+    "NoteLine": "vdsg.record_lines",
+    "SummaryLine": "vdsg.record_lines",
+    "LineError": "vdsg.record_lines",
+    "parse_line": "vdsg.record_lines",
+    # the evidence memory (an actor that learns, bounded by the same contract)
+    "EvidenceMemory": "vdsg.actors.memory",
+    "MemoryActor": "vdsg.actors.memory",
     # errors
     "VdsgError": "vdsg.errors",
     "EngineError": "vdsg.errors",
@@ -112,7 +122,9 @@ if TYPE_CHECKING:  # for type checkers and editors: the same names, imported eag
     from vdsg.engines.fake import FAKE_UNITS, FakeDetail, FakeEngine, Thing
     from vdsg.errors import ActorError, EngineError, IntakeError, MapFormatError, RecordError, VdsgError, WadError
     from vdsg.facts import Facts
+    from vdsg.actors.memory import EvidenceMemory, MemoryActor
     from vdsg.record import RecordWriter, default_path
+    from vdsg.record_lines import DecisionLine, HeaderLine, IntakeLine, LineError, NoteLine, SummaryLine, parse_line
     from vdsg.referee import Hooks, Referee, StageTimer
     from vdsg.session import Run, RunConfig, build_engine, build_run
     from vdsg.spec import GOALS, Button, Goal, Order, Weapon
