@@ -78,7 +78,7 @@ class Steer:
 
 
 class Steering(Protocol):
-    """The navigator as the actuator sees it (vdsg/lane/ adapts each engine's navigator to this).
+    """The navigator as the actuator sees it (vdsg/navigator/steering.py adapts the one navigator to this).
 
     `pickup` is the pickup HEAL or RESUPPLY goes for; None lets the route choose (EXPLORE).
     """

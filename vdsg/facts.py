@@ -1,6 +1,6 @@
 """F(s), the situation report: plain facts about one decision, the same shape for every engine.
 
-An engine's situation report (vdsg/situation/) fills these from one Observation; everything after
+An engine's situation report (vdsg/doom/situation.py, vdsg/wolf/situation.py) fills these from one Observation; everything after
 it — atoms, the spec, actors, the actuator, the record — reads only these types. Lengths are in the
 engine's own unit (Units.length_unit); bearings are degrees relative to the pilot's heading,
 positive to the left (counter-clockwise), in (-180, 180].

@@ -10,7 +10,7 @@ from vdsg.doom.wad import load_map, normalise_map_name
 from tests.navigator.synthetic import Room, build_map
 
 
-def test_e1m1_records_match_the_factsheet(e1m1):
+def test_e1m1_record_counts_are_the_wads(e1m1):
     assert (len(e1m1.vertices), len(e1m1.linedefs), len(e1m1.sectors), len(e1m1.things)) == (
         1196, 1175, 182, 292)
     start = e1m1.player_start()

@@ -1,6 +1,6 @@
 """The actuator's footwork and the rule policy's wants, on hand-made facts (unit).
 
-Each behaviour here was kept because it measured better on E1M1 seeds (README, "Measured"): the
+Each behaviour here was kept because it measured better on E1M1 seeds (docs/measurements.md): the
 back-pedal, aiming where the enemy will be seen after the pilot's drift, the dodge toward open
 ground, and braking only in an engine whose player coasts.
 """

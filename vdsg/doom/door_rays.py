@@ -1,6 +1,6 @@
 """Where a view ray crosses a door: the eye's teacher asks it before trusting the depth buffer.
 
-A door is a sector (navigator/doors.py); its faces are the two-sided lines between it and its
+A door is a sector (vdsg/doom/doors.py); its faces are the two-sided lines between it and its
 neighbours. A column's ray "stopped at a door" when it crosses a door face within `tolerance` of
 the distance the depth buffer reports for that column.
 """

@@ -1,6 +1,6 @@
 """The engine-neutral occupancy grid: free cells, directed 8-neighbour edges, locks and learned blocks.
 
-A rasteriser for one engine (`doom_grid.py` for DOOM's linedefs, a Wolfenstein one for its 64×64
+A rasteriser for one engine (vdsg/doom/grid.py for DOOM's linedefs, vdsg/wolf/grid.py for Wolfenstein's 64×64
 tiles) fills the arrays; the planner only reads `passable_edges`. Edges are directed, so a ledge
 that can be dropped from but not climbed is one edge, not two. Every change that could alter a
 route bumps `version`, which is what cached routes are keyed on.

@@ -2,7 +2,7 @@
 
 odometer — pace and turn gain measured from the engine's own poses;
 eye — column labels, cards and a range profile from the rendered frame, taught by a teacher
-(teacher_doom on DOOM) and reporting its agreement with that teacher and its ranging error.
+(vdsg/doom/teacher.py on DOOM, vdsg/wolf/teacher.py on Wolfenstein) and reporting its agreement with that teacher and its ranging error.
 The stuck rule and its escape, which read both, live in vdsg.stuck.
 """
 

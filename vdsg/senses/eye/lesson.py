@@ -1,7 +1,7 @@
 """A Lesson: what a teacher says about one working image, in terms any engine's teacher can fill.
 
 The eye learns from lessons and is scored against them; it never reads an engine's buffers itself.
-The DOOM teacher (teacher_doom.py) builds lessons from ViZDoom's labels and depth buffers; another
+The DOOM teacher (vdsg/doom/teacher.py) builds lessons from ViZDoom's labels and depth buffers; another
 engine's teacher builds the same record from whatever that engine knows.
 """
 

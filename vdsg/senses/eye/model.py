@@ -9,7 +9,7 @@ class histograms (colour and texture), column labels to the prior, and (h, d⊥)
 Scoring: every look can be compared with the lesson of the same frame *before* learning from it,
 so the agreement it reports is a prediction, never a recall.
 
-Engine-neutral: the field of view and the length unit come from Units; a teacher (teacher_doom.py
+Engine-neutral: the field of view and the length unit come from Units; a teacher (vdsg/doom/teacher.py
 on DOOM) is the only part that knows an engine.
 """
 

@@ -8,7 +8,7 @@ their colours overlap. Per class, a Laplace-smoothed histogram of codes is learn
 teacher's pixels like the colour histograms (classes.py): halved past a cap, no vote below a
 minimum, tempered by the same number of pixels per independent observation. The labelling adds
 its per-pixel evidence to the colour's (naive Bayes over the pair: colour, texture).
-Measured on E1M1 by benchmarks/senses_eye.py (README).
+Measured on E1M1 by benchmarks/senses_eye.py (docs/measurements.md).
 """
 
 from __future__ import annotations

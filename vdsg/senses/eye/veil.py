@@ -11,7 +11,7 @@ black in it; an under-correction for a gold one.
 
 Why the eye needs it: a hit tints the whole view for a few decisions, which is exactly when enemies
 are in view; without the lift, every tinted wall reads as an imp and the red pixels it learns
-there blur its models. Measured on E1M1 by benchmarks/senses_eye.py (README).
+there blur its models. Measured on E1M1 by benchmarks/senses_eye.py (docs/measurements.md).
 """
 
 from __future__ import annotations
