@@ -80,6 +80,7 @@ class Sector:
     ceiling: float
     special: int
     tag: int
+    floor_texture: str = ""  # the flat's name (stairs follow sectors with the same one)
 
 
 @dataclass(frozen=True)
@@ -212,7 +213,8 @@ def _build_map(name: str, path: str, lumps: dict[str, omg.Lump]) -> DoomMap:
     sector_of_side = [int(side.sector) for side in editor.sidedefs]
     linedefs = tuple(_linedef(i, ln, vertices, sector_of_side, name, path)
                      for i, ln in enumerate(editor.linedefs))
-    sectors = tuple(Sector(i, float(s.z_floor), float(s.z_ceil), int(s.type), int(s.tag))
+    sectors = tuple(Sector(i, float(s.z_floor), float(s.z_ceil), int(s.type), int(s.tag),
+                           _flat_name(s.tx_floor))
                     for i, s in enumerate(editor.sectors))
     things = tuple(Thing(i, int(t.type), float(t.x), float(t.y), float(t.angle), int(t.flags))
                    for i, t in enumerate(editor.things))
@@ -227,6 +229,11 @@ def _linedef(index, line, vertices, sector_of_side, name, path) -> Linedef:
     except IndexError as exc:
         raise WadError(f"map `{name}` in `{path}` is corrupt (linedef {index} points nowhere)") from exc
     return Linedef(index, v1, v2, int(line.flags), int(line.action), int(line.tag), front, back)
+
+
+def _flat_name(raw) -> str:
+    text = raw.decode("latin-1") if isinstance(raw, bytes) else str(raw)
+    return text.split("\0", 1)[0].strip().upper()
 
 
 def _first_line(exc: BaseException) -> str:

@@ -1,0 +1,436 @@
+"""A causal plan to a map's exit: which keys to take and which lines to set off, in what order.
+
+State: the regions the pilot can be in, the keys held, the lines already set off. Actions: take a
+key, press a switch or push a door, cross a walk-over line, shoot a gun line, take a teleporter,
+use the exit; walking (and riding a lift, which is walking through a gate whose sector is at both
+ends of its travel) happens between actions, through the regions joined at the current state.
+Breadth-first over actions finds the shortest sequence; the normal exit is searched for first and
+the secret exit only when no normal exit is reachable.
+
+Modelling choices (each on the side of calling a map finishable): a line that closes a way
+(a trap door, a ceiling coming down, a crusher) is not planned at all; a sector once moved is
+passable at its start height and at every height a fired line sends it to; the heights a line
+sends a sector to are reckoned from the map's starting heights.
+
+The search first admits only actions that widen what is reachable from where the pilot stands
+(or give a key, or move the pilot); if that finds no exit it searches again admitting every line
+whose effect joins regions anywhere, up to `SEARCH_LIMIT` states.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from vdsg.doom import specials as sp
+from vdsg.doom.doors import stand_place
+from vdsg.doom.machinery import Machinery, Mechanism
+from vdsg.doom.regions import Regions
+from vdsg.doom.wad import DoomMap
+from vdsg.navigator.geometry import compass, side_of
+
+SEARCH_LIMIT = 20000
+GUN_RANGE = 1024.0  # map units: how far away a gun line is planned to be shot from
+GUN_CANDIDATES = 64  # cells tried for a clear shot at one gun line
+
+
+@dataclass(frozen=True)
+class Step:
+    """One action of the plan.
+
+    kind: 'key', 'switch', 'push', 'walk', 'gun', 'teleport', 'exit'.
+    line / thing: the linedef or thing it needs (None where it has none); sectors: what it moves.
+    stand: where to stand (cell centres, best first); facing_deg: the facing to press or shoot
+    (None for walking over or picking up); aim: the point to look at.
+    """
+
+    kind: str
+    line: int | None
+    thing: int | None
+    key: str | None
+    sectors: tuple[int, ...]
+    stand: tuple[tuple[float, float], ...]
+    facing_deg: float | None
+    aim: tuple[float, float]
+    region: int
+    words: str
+
+
+@dataclass
+class Plan:
+    reachable: bool
+    secret: bool
+    steps: list[Step] = field(default_factory=list)
+    missing: str = ""  # for an unreachable exit: what the search could not get past
+    searched: int = 0
+
+    @property
+    def keys_needed(self) -> list[str]:
+        return [s.key for s in self.steps if s.kind == "key"]
+
+    def sentence(self) -> str:
+        if not self.reachable:
+            return f"no way to the exit: {self.missing}"
+        return "to the exit: " + " → ".join(s.words for s in self.steps)
+
+
+@dataclass(frozen=True)
+class _Action:
+    kind: str
+    mech: Mechanism | None
+    key: str | None
+    thing: int | None
+    cells: tuple[int, ...]  # the cells it can be done from
+    facing: float | None
+    aim: tuple[float, float]
+
+
+class LevelPlanner:
+    """Regions and machinery of one map, and the search over them."""
+
+    def __init__(self, doom_map: DoomMap, skill: int = 3, body=None):
+        self.machinery = Machinery(doom_map, skill)
+        self.regions = Regions(self.machinery, skill, body)
+        self.map = doom_map
+        start = doom_map.player_start()
+        self.start_point = (start.x, start.y)
+        self.start_cells = self.regions.nearest_free(start.x, start.y)
+        self.actions = self._actions()
+        self._reach_cache: dict = {}
+
+    # ----- actions -----------------------------------------------------------------------------
+
+    def _actions(self) -> list[_Action]:
+        grid, body = self.regions.grid, self.regions.body
+        out: list[_Action] = []
+        for key in self.machinery.keys:
+            cells = tuple(self.regions.nearest_free(key.x, key.y, within=1))
+            out.append(_Action("key", None, key.colour, key.thing, cells, None, (key.x, key.y)))
+        for mech in self.machinery.mechanisms.values():
+            row = mech.special
+            if not (mech.opens_way or mech.is_exit or mech.is_teleport):
+                continue
+            if mech.is_teleport and mech.destination is None:
+                continue
+            line = self.map.linedefs[mech.line]
+            if row.trigger in (sp.SWITCH, sp.PUSH):
+                place = stand_place(grid, line, body, "switch")
+                cells = tuple(c.iy * grid.nx + c.ix for c in place.cells)
+                out.append(_Action(row.trigger, mech, row.key, None, cells, place.facing_deg, place.aim))
+            elif row.trigger == sp.WALK:
+                place = stand_place(grid, line, body, "walk")
+                cells = tuple(c.iy * grid.nx + c.ix for c in place.cells)
+                if mech.is_teleport:  # fires only when crossed from the front
+                    seg = (*line.v1, *line.v2)
+                    cells = tuple(c for c in cells if side_of(*grid.centre(c), seg) > 0)
+                out.append(_Action("teleport" if mech.is_teleport else "walk", mech, None, None, cells,
+                                   None, line.midpoint))
+            elif row.trigger == sp.GUN:
+                cells = self._gun_cells(line)
+                out.append(_Action("gun", mech, None, None, cells, None, line.midpoint))
+        return out
+
+    def _gun_cells(self, line) -> tuple[int, ...]:
+        """Cells with a clear straight shot at the line's middle, nearest first."""
+        grid = self.regions.grid
+        mx, my = line.midpoint
+        free = np.flatnonzero(self.regions.free)
+        xs = grid.origin[0] + (free % grid.nx + 0.5) * grid.cell
+        ys = grid.origin[1] + (free // grid.nx + 0.5) * grid.cell
+        dist = np.hypot(xs - mx, ys - my)
+        order = np.argsort(dist)
+        order = order[dist[order] <= GUN_RANGE]
+        walls = np.array([(*ln.v1, *ln.v2) for ln in self.map.linedefs
+                          if (not ln.two_sided or ln.impassable) and ln.index != line.index]).reshape(-1, 4)
+        found = []
+        for i in order[:GUN_CANDIDATES * 8: 8]:
+            if not _blocked(xs[i], ys[i], mx, my, walls):
+                found.append(int(free[i]))
+        return tuple(found)
+
+    # ----- reach -------------------------------------------------------------------------------
+
+    def _available(self, fired: frozenset[int]) -> dict[int, tuple]:
+        avail: dict[int, set] = {}
+        for line in fired:
+            for sector, states in self.machinery.mechanisms[line].heights.items():
+                avail.setdefault(sector, set()).update(states)
+        return {s: tuple(sorted(v)) for s, v in avail.items()}
+
+    def _effective(self, fired: frozenset[int]) -> frozenset[int]:
+        """The fired lines that move sectors (teleports and exits change no heights)."""
+        return frozenset(line for line in fired if self.machinery.mechanisms[line].heights)
+
+    def _reach_uncached(self, pos, fired):
+        """The regions reachable from `pos` with lines `fired`, the gate cells reachable, and the
+        tree of the search (region → the region it was entered from; ('cell', c) → likewise)."""
+        avail = self._available(fired)
+        seen, queue = set(pos), deque(sorted(pos))
+        gate_cells: set[int] = set()
+        tree: dict = {}
+        touching = self._gates_of_region()
+        while queue:
+            r = queue.popleft()
+            nexts = set(self.regions.static_links[r])
+            for g in touching.get(r, ()):
+                links, cells = self.regions.gate_links(self.regions.gates[g], avail)
+                nexts |= links.get(r, set())
+                for c in cells.get(r, ()):
+                    if c not in gate_cells:
+                        gate_cells.add(c)
+                        tree[("cell", c)] = r
+            for n in sorted(nexts):
+                if n not in seen:
+                    seen.add(n)
+                    tree[n] = r
+                    queue.append(n)
+        return frozenset(seen), frozenset(gate_cells), tree
+
+    def _gates_of_region(self) -> dict[int, list[int]]:
+        if not hasattr(self, "_touching"):
+            self._touching: dict[int, list[int]] = {}
+            for gate in self.regions.gates:
+                for r in gate.border:
+                    self._touching.setdefault(r, []).append(gate.index)
+        return self._touching
+
+    def _entry(self, cells, fired) -> frozenset[int]:
+        """The regions a pilot standing in one of `cells` can be in (a gate cell: those it reaches)."""
+        for c in cells:
+            place = self.regions.place_of(c)
+            if place is None:
+                continue
+            if place[0] == "region":
+                return frozenset({place[1]})
+            found = self.regions.regions_from(self.regions.gates[place[1]], c, self._available(fired))
+            if found:
+                return frozenset(found)
+        return frozenset()
+
+    # ----- planning ----------------------------------------------------------------------------
+
+    def plan(self) -> Plan:
+        """A sequence to the normal exit, else to the secret exit, else what is missing."""
+        start = self._entry(self.start_cells, frozenset())
+        if not start:
+            return Plan(False, False, missing="the player start is not on walkable ground")
+        normal = {m.line for m in self.machinery.exits if not m.secret_exit}
+        secret = {m.line for m in self.machinery.exits if m.secret_exit}
+        if not normal and not secret:
+            return Plan(False, False, missing="the map has no exit line")
+        result = self._closure(start, normal or secret)
+        if result.reachable:
+            result.secret = not normal
+            return result
+        if normal and secret:
+            second = self._closure(start, secret)
+            if second.reachable:
+                second.secret = True
+                second.searched += result.searched
+                return second
+        return result
+
+    def _closure(self, start: frozenset[int], exit_lines: set[int]) -> Plan:
+        """Grow what is reachable one action at a time until an exit is reachable or nothing helps.
+
+        Each round takes every reachable key and teleporter, then sets off one line that widens
+        the reach (the first in map order), or, when none does by itself, every line that moves a
+        sector at all. The plan is then cut back to the actions the exit depends on: the action
+        that first let the pilot into each region on the way, the keys the locks on it need."""
+        origins, keys, fired = set(start), set(), set()
+        done: list[tuple[_Action, int, int]] = []  # (action, cell, region) in the order done
+        adders: dict[int, tuple[int, ...]] = {r: () for r in start}  # region → actions that let it in
+        parent: dict[int, int | None] = {r: None for r in start}
+        key_by: dict[str, int] = {}
+        used: set[int] = set()
+        rounds = 0
+        last: tuple[int, ...] = ()
+        while True:
+            rounds += 1
+            reach, gate_cells, tree = self._reach_tree(frozenset(origins), frozenset(fired))
+            for r in reach:
+                if r not in adders:
+                    adders[r], parent[r] = last, tree.get(r)
+            for i, action in enumerate(self.actions):
+                if action.mech is not None and action.mech.is_exit and action.mech.line in exit_lines:
+                    where = self._doable(action, reach, gate_cells)
+                    if where is not None:
+                        return self._extract(done + [(action, *where)], adders, parent, key_by, tree,
+                                             rounds)
+            progressed = False
+            for i, action in enumerate(self.actions):
+                if i in used or action.kind not in ("key", "teleport"):
+                    continue
+                if action.kind == "key" and action.key in keys:
+                    used.add(i)
+                    continue
+                where = self._doable(action, reach, gate_cells)
+                if where is None:
+                    continue
+                used.add(i)
+                done.append((action, *where))
+                if action.kind == "key":
+                    keys.add(action.key)
+                    key_by[action.key] = len(done) - 1
+                    progressed = True
+                else:
+                    dest = action.mech.destination
+                    landing = self._entry(self.regions.nearest_free(dest.x, dest.y), frozenset(fired))
+                    for r in landing - reach:
+                        adders[r], parent[r] = (len(done) - 1,), self._from_region(where, tree)
+                    if not landing <= reach:
+                        origins |= landing
+                        progressed = True
+            if progressed:
+                last = ()
+                continue
+            candidates = []
+            for i, action in enumerate(self.actions):
+                if i in used or action.mech is None or not action.mech.opens_way:
+                    continue
+                if action.key and action.key not in keys:
+                    continue
+                where = self._doable(action, reach, gate_cells)
+                if where is None:
+                    continue
+                new_fired = frozenset(fired | {action.mech.line})
+                if self._available(new_fired) == self._available(frozenset(fired)):
+                    used.add(i)
+                    continue
+                candidates.append((i, action, where, new_fired))
+            if not candidates:
+                return Plan(False, False, missing=self._missing(reach, keys), searched=rounds)
+            widening = None
+            for i, action, where, new_fired in candidates:
+                new_reach, new_cells, _ = self._reach_tree(frozenset(origins), new_fired)
+                if not (new_reach <= reach and new_cells <= gate_cells):
+                    widening = [(i, action, where)]
+                    break
+            chosen = widening or [(i, action, where) for i, action, where, _ in candidates]
+            last = ()
+            for i, action, where in chosen:
+                used.add(i)
+                fired.add(action.mech.line)
+                done.append((action, *where))
+                last += (len(done) - 1,)
+
+    def _from_region(self, where, tree) -> int | None:
+        cell, region = where
+        return region if region >= 0 else tree.get(("cell", cell))
+
+    def _extract(self, done, adders, parent, key_by, tree, rounds) -> Plan:
+        """The actions the last one (the exit) depends on, in the order they were done."""
+        needed: set[int] = set()
+        stack = [len(done) - 1]
+        while stack:
+            index = stack.pop()
+            if index in needed:
+                continue
+            needed.add(index)
+            action, cell, region = done[index]
+            if action.key and action.kind != "key" and action.key in key_by:
+                stack.append(key_by[action.key])
+            region = region if region >= 0 else tree.get(("cell", cell))
+            seen = set()
+            while region is not None and region not in seen:
+                seen.add(region)
+                stack.extend(adders.get(region, ()))
+                region = parent.get(region)
+        steps = [self._step(*done[i]) for i in sorted(needed)]
+        return Plan(True, False, steps, searched=rounds)
+
+    def _reach_tree(self, pos: frozenset[int], fired: frozenset[int]):
+        key = (pos, self._effective(fired))
+        hit = self._reach_cache.get(key)
+        if hit is None:
+            hit = self._reach_cache[key] = self._reach_uncached(pos, fired)
+        return hit
+
+    def _doable(self, action: _Action, reach, gate_cells):
+        """(cell, region) to do the action from, or None. region -1: a gate cell."""
+        for c in action.cells:
+            r = self.regions.region_of[c]
+            if r >= 0 and int(r) in reach:
+                return c, int(r)
+            if c in gate_cells:
+                return c, -1
+        return None
+
+    def _missing(self, reach, keys) -> str:
+        """Why the exit stays out of reach once nothing more helps."""
+        parts = []
+        for ex in self.machinery.exits:
+            action = next(a for a in self.actions if a.mech is ex)
+            if not action.cells:
+                parts.append(f"no cell to stand at to use exit line {ex.line}")
+                continue
+            r = int(self.regions.region_of[action.cells[0]])
+            place = self.region_words(r) if r >= 0 else "a moving sector"
+            locked = sorted({a.key for a in self.actions if a.key and a.kind != "key"} - set(keys))
+            lacking = f"; keys never reached: {', '.join(locked)}" if locked else ""
+            parts.append(f"no way into {place} (exit line {ex.line}) from the {len(reach)} regions "
+                         f"reached{lacking}")
+        return "; ".join(parts)
+
+    # ----- words -------------------------------------------------------------------------------
+
+    def region_words(self, region: int) -> str:
+        """A region in general words: its size and where it lies from the start."""
+        if region < 0:
+            return "on a moving floor"
+        reg = self.regions.regions[region]
+        per_metre = self.regions.body.units_per_metre
+        side = math.sqrt(reg.area) / per_metre
+        size = "small area" if side < 6 else "room" if side < 20 else "large area"
+        dx, dy = reg.centre[0] - self.start_point[0], reg.centre[1] - self.start_point[1]
+        metres = math.hypot(dx, dy) / per_metre
+        if metres < 8:
+            return f"the {size} at the start"
+        return f"the {size} {metres:.0f} m {compass(dx, dy)} of the start"
+
+    def _step(self, action: _Action, cell: int, region: int) -> Step:
+        grid = self.regions.grid
+        stand = tuple(grid.centre(c) for c in action.cells[:8])
+        mech = action.mech
+        where = self.region_words(region)
+        if action.kind == "key":
+            words = f"the {action.key} key in {where}"
+        elif mech.is_exit:
+            words = "the secret exit" if mech.secret_exit else "the exit"
+        elif action.kind == "teleport":
+            words = f"the teleporter in {where}"
+        else:
+            words = _mechanism_words(mech, action.kind, where)
+        return Step(action.kind, mech.line if mech else None, action.thing, action.key,
+                    tuple(mech.heights) if mech else (), stand, action.facing, action.aim, region, words)
+
+
+def _mechanism_words(mech: Mechanism, kind: str, where: str) -> str:
+    row = mech.special
+    what = {sp.DOOR: "opens a door", sp.LIFT: "lowers a lift", sp.PLATFORM: "starts a moving platform",
+            sp.FLOOR: "lowers a floor" if row.motion in ("LNF", "HNF", "HNF+8") else "raises a floor",
+            sp.CEILING: "raises a ceiling", sp.STAIRS: "builds stairs", sp.DONUT: "lowers a floor"}.get(
+        row.action, "moves a sector")
+    key = f"{row.key} " if row.key else ""
+    if kind == "push":
+        return f"the {key}door in {where}"
+    if kind == "switch":
+        return f"the {key}switch that {what}, in {where}"
+    if kind == "gun":
+        return f"the wall to shoot that {what}, in {where}"
+    return f"the line to cross that {what}, in {where}"
+
+
+def _blocked(x0, y0, x1, y1, walls: np.ndarray) -> bool:
+    """Whether the segment (x0, y0)-(x1, y1) crosses any wall segment."""
+    if walls.size == 0:
+        return False
+    ax, ay, bx, by = walls[:, 0], walls[:, 1], walls[:, 2], walls[:, 3]
+    d1 = (bx - ax) * (y0 - ay) - (by - ay) * (x0 - ax)
+    d2 = (bx - ax) * (y1 - ay) - (by - ay) * (x1 - ax)
+    d3 = (x1 - x0) * (ay - y0) - (y1 - y0) * (ax - x0)
+    d4 = (x1 - x0) * (by - y0) - (y1 - y0) * (bx - x0)
+    return bool(np.any((d1 * d2 < 0) & (d3 * d4 < 0)))

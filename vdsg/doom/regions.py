@@ -1,0 +1,246 @@
+"""The walkable map cut into regions joined without any special, and gates joined by machinery.
+
+Built on the occupancy grid (`DoomGrid` with no door or lift assumptions, so every edge is the
+engine's move test at the map's starting heights). A cell touching a sector that some line moves
+is a gate cell; the rest are static. Regions are the connected pieces of static cells under moves
+that work both ways; a static move one way only (a drop from a ledge) is a one-way region edge.
+Gates are the connected pieces of gate cells; what a gate joins depends on the heights its
+sectors can be at, which `Regions.gate_links` works out for a given set of available heights (the
+union of the moves that fit at any of them: a door once open, a lift at either end of its travel,
+so a ride is a move onto the low lift and off the high one).
+"""
+
+from __future__ import annotations
+
+from collections import deque
+from dataclasses import dataclass
+
+import numpy as np
+
+from vdsg.doom.doors import Features
+from vdsg.doom.grid import DoomGrid, doom_body
+from vdsg.doom.machinery import Machinery
+from vdsg.navigator.grid import DIRECTIONS
+
+Heights = tuple[tuple[float, float], ...]
+
+
+@dataclass(frozen=True)
+class Region:
+    index: int
+    cells: np.ndarray  # flat cell indices
+    centre: tuple[float, float]
+    area: float  # square map units
+
+
+@dataclass
+class Gate:
+    index: int
+    cells: np.ndarray
+    sectors: tuple[int, ...]
+    border: dict[int, np.ndarray]  # region → its static cells next to the gate
+
+
+class Regions:
+    def __init__(self, machinery: Machinery, skill: int = 3, body=None):
+        self.machinery = machinery
+        self.body = body or doom_body()
+        self.doom_grid = DoomGrid(machinery.map, Features(), self.body, skill)
+        grid = self.grid = self.doom_grid.grid
+        size = grid.size
+        self.free = grid.free.reshape(-1).copy()
+        edges = grid.edges.reshape(8, size)
+        dg = self.doom_grid
+        moved = np.zeros(len(machinery.map.sectors), dtype=bool)
+        moved[list(machinery.moved_sectors())] = True
+        gate_cell = np.zeros(size, dtype=bool)
+        gate_cell[dg.inc_cell[moved[dg.inc_sector]]] = True
+        self.gate_cell = gate_cell & self.free
+        static = self.free & ~self.gate_cell
+        self.offsets = grid.offsets
+        self.region_of = np.full(size, -1, dtype=np.int64)
+        self.gate_of = np.full(size, -1, dtype=np.int64)
+        dest = np.arange(size)[None, :] + self.offsets[:, None]
+        valid = (dest >= 0) & (dest < size)
+        dest = np.clip(dest, 0, size - 1)
+        static_edge = edges & valid & static[None, :] & static[dest]
+        both = static_edge.copy()
+        for d in range(8):
+            back = (d + 4) % 8
+            both[d] &= static_edge[back][dest[d]]
+        self.regions = self._label(static, both, dest, self.region_of, as_region=True)
+        # One-way static edges between regions.
+        self.static_links: dict[int, set[int]] = {r.index: set() for r in self.regions}
+        for d in range(8):
+            src = np.flatnonzero(static_edge[d] & ~both[d])
+            for a, b in zip(self.region_of[src], self.region_of[dest[d][src]]):
+                if a != b:
+                    self.static_links[int(a)].add(int(b))
+        adjacency = np.ones((8, size), dtype=bool) & valid
+        self.gates = self._label(self.gate_cell, adjacency & self.gate_cell[dest], dest, self.gate_of,
+                                 as_region=False)
+        self._dest = dest
+        self._valid = valid
+        self._cache: dict[tuple, tuple[dict[int, set[int]], dict[int, set[int]]]] = {}
+        self._moves: dict[tuple, dict[int, list[int]]] = {}
+
+    # ----- labelling ---------------------------------------------------------------------------
+
+    def _label(self, mask, moves, dest, out, as_region: bool):
+        pieces = []
+        for seed in np.flatnonzero(mask):
+            if out[seed] >= 0:
+                continue
+            label = len(pieces)
+            out[seed] = label
+            queue, members = deque([seed]), [seed]
+            while queue:
+                c = queue.popleft()
+                for d in range(8):
+                    if moves[d, c]:
+                        n = dest[d, c]
+                        if out[n] < 0 and mask[n]:
+                            out[n] = label
+                            queue.append(n)
+                            members.append(n)
+            cells = np.array(sorted(members), dtype=np.int64)
+            if as_region:
+                xs = self.grid.origin[0] + (cells % self.grid.nx + 0.5) * self.grid.cell
+                ys = self.grid.origin[1] + (cells // self.grid.nx + 0.5) * self.grid.cell
+                pieces.append(Region(label, cells, (float(xs.mean()), float(ys.mean())),
+                                     float(cells.size * self.grid.cell ** 2)))
+            else:
+                sectors = set()
+                for c in cells:
+                    sectors.update(int(s) for s in self.doom_grid.sectors_of(int(c)))
+                pieces.append(Gate(label, cells, tuple(sorted(sectors)), {}))
+        if not as_region:
+            for gate in pieces:
+                border: dict[int, set[int]] = {}
+                for c in gate.cells:
+                    for d in range(8):
+                        n = int(dest[d, c])
+                        r = int(self.region_of[n])
+                        if r >= 0:
+                            border.setdefault(r, set()).add(n)
+                gate.border = {r: np.array(sorted(v), dtype=np.int64) for r, v in border.items()}
+        return pieces
+
+    # ----- places ------------------------------------------------------------------------------
+
+    def place_of(self, flat: int) -> tuple[str, int] | None:
+        """('region', r) or ('gate', g) for a free cell; None for a cell the body cannot stand in."""
+        if self.region_of[flat] >= 0:
+            return ("region", int(self.region_of[flat]))
+        if self.gate_of[flat] >= 0:
+            return ("gate", int(self.gate_of[flat]))
+        return None
+
+    def nearest_free(self, x: float, y: float, within: int = 3) -> list[int]:
+        """Free cells around a point, nearest first, up to `within` cells away."""
+        cell = self.grid.cell_of(x, y)
+        if cell is None:
+            return []
+        found = []
+        for dy in range(-within, within + 1):
+            for dx in range(-within, within + 1):
+                ix, iy = cell.ix + dx, cell.iy + dy
+                if 0 <= ix < self.grid.nx and 0 <= iy < self.grid.ny and self.free[iy * self.grid.nx + ix]:
+                    cx, cy = self.grid.centre(iy * self.grid.nx + ix)
+                    found.append(((cx - x) ** 2 + (cy - y) ** 2, iy * self.grid.nx + ix))
+        return [flat for _, flat in sorted(found)]
+
+    # ----- gates under available heights ------------------------------------------------------
+
+    def gate_links(self, gate: Gate, available: dict[int, Heights]):
+        """What `gate` joins when each of its sectors can be at the given heights (the start heights
+        are always available): (region → regions reached through it, region → gate cells reached)."""
+        key = (gate.index, tuple((s, available.get(s, ())) for s in gate.sectors))
+        hit = self._cache.get(key)
+        if hit is not None:
+            return hit
+        result = self._gate_links(gate, available)
+        self._cache[key] = result
+        return result
+
+    def _gate_links(self, gate: Gate, available: dict[int, Heights]):
+        dg, m = self.doom_grid, self.machinery
+        local = np.concatenate([gate.cells, *gate.border.values()]) if gate.border else gate.cells
+        local = np.unique(local)
+        index = {int(c): i for i, c in enumerate(local)}
+        incidence = [dg.sectors_of(int(c)) for c in local]
+        options = {s: [(float(m.floors[s]), float(m.ceilings[s])), *available.get(s, ())]
+                   for s in gate.sectors}
+        configs = max(len(v) for v in options.values()) if options else 1
+        floors0, ceilings0 = m.floors.copy(), m.ceilings.copy()
+        moves: set[tuple[int, int]] = set()
+        for k in range(configs):
+            floors, ceilings = floors0.copy(), ceilings0.copy()
+            for s, opts in options.items():
+                floors[s], ceilings[s] = opts[min(k, len(opts) - 1)]
+            cf = np.array([floors[i].max() if len(i) else -np.inf for i in incidence])
+            cc = np.array([ceilings[i].min() if len(i) else np.inf for i in incidence])
+            for a, c in enumerate(local):
+                if not self.gate_cell[c] and not any(self.gate_cell[self._dest[d, c]] for d in range(8)):
+                    continue
+                for d, (dx, dy) in enumerate(DIRECTIONS):
+                    if not self._valid[d, c]:
+                        continue
+                    n = int(self._dest[d, c])
+                    b = index.get(n)
+                    if b is None or not self.free[n]:
+                        continue
+                    if not (self.gate_cell[c] or self.gate_cell[n]):
+                        continue
+                    if not self._fits(cf, cc, a, b):
+                        continue
+                    if dx and dy:
+                        sides = (int(c + dx), int(c + dy * self.grid.nx))
+                        if not all(s in index and self.free[s] and self._fits(cf, cc, a, index[s])
+                                   for s in sides):
+                            continue
+                    moves.add((int(c), n))
+        out_of: dict[int, list[int]] = {}
+        for a, b in moves:
+            out_of.setdefault(a, []).append(b)
+        self._moves[(gate.index, tuple((s, available.get(s, ())) for s in gate.sectors))] = out_of
+        links: dict[int, set[int]] = {}
+        cells_reached: dict[int, set[int]] = {}
+        for region, seeds in gate.border.items():
+            seen = set(int(s) for s in seeds)
+            queue = deque(seen)
+            while queue:
+                c = queue.popleft()
+                for n in out_of.get(c, ()):
+                    if n not in seen:
+                        seen.add(n)
+                        if self.gate_cell[n]:
+                            queue.append(n)
+            links[region] = {int(self.region_of[c]) for c in seen
+                             if self.region_of[c] >= 0 and self.region_of[c] != region}
+            cells_reached[region] = {c for c in seen if self.gate_cell[c]}
+        return links, cells_reached
+
+    def _fits(self, floors, ceilings, a, b) -> bool:
+        body = self.body
+        if not (np.isfinite(floors[a]) and np.isfinite(floors[b])):
+            return False
+        return (floors[b] - floors[a] <= body.climb
+                and ceilings[b] - max(floors[a], floors[b]) >= body.height)
+
+    def regions_from(self, gate: Gate, start: int, available: dict[int, Heights]) -> set[int]:
+        """The regions reached from one gate cell (a teleporter's landing, the start) through its gate."""
+        self.gate_links(gate, available)
+        out_of = self._moves[(gate.index, tuple((s, available.get(s, ())) for s in gate.sectors))]
+        seen, queue, regions = {start}, deque([start]), set()
+        while queue:
+            c = queue.popleft()
+            for n in out_of.get(c, ()):
+                if n in seen:
+                    continue
+                seen.add(n)
+                if self.region_of[n] >= 0:
+                    regions.add(int(self.region_of[n]))
+                else:
+                    queue.append(n)
+        return regions
