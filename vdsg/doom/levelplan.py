@@ -30,7 +30,7 @@ from vdsg.doom.doors import stand_place
 from vdsg.doom.machinery import Machinery, Mechanism
 from vdsg.doom.regions import Regions
 from vdsg.doom.wad import DoomMap
-from vdsg.navigator.geometry import compass, side_of
+from vdsg.navigator.geometry import compass
 
 SEARCH_LIMIT = 20000
 GUN_RANGE = 1024.0  # map units: how far away a gun line is planned to be shot from
@@ -121,17 +121,32 @@ class LevelPlanner:
                 cells = tuple(c.iy * grid.nx + c.ix for c in place.cells)
                 out.append(_Action(row.trigger, mech, row.key, None, cells, place.facing_deg, place.aim))
             elif row.trigger == sp.WALK:
-                place = stand_place(grid, line, body, "walk")
-                cells = tuple(c.iy * grid.nx + c.ix for c in place.cells)
-                if mech.is_teleport:  # fires only when crossed from the front
-                    seg = (*line.v1, *line.v2)
-                    cells = tuple(c for c in cells if side_of(*grid.centre(c), seg) > 0)
+                cells = self._walk_cells(line, front_only=mech.is_teleport)
                 out.append(_Action("teleport" if mech.is_teleport else "walk", mech, None, None, cells,
                                    None, line.midpoint))
             elif row.trigger == sp.GUN:
                 cells = self._gun_cells(line)
                 out.append(_Action("gun", mech, None, None, cells, None, line.midpoint))
         return out
+
+    def _walk_cells(self, line, front_only: bool) -> tuple[int, ...]:
+        """Free cells from which one step takes the body's centre over the line (within the body's
+        radius plus half a cell of it, beside its length), nearest first; a teleporter fires only
+        when crossed from its front side."""
+        grid, body = self.regions.grid, self.regions.body
+        free = np.flatnonzero(self.regions.free)
+        xs = grid.origin[0] + (free % grid.nx + 0.5) * grid.cell
+        ys = grid.origin[1] + (free // grid.nx + 0.5) * grid.cell
+        (x1, y1), (x2, y2) = line.v1, line.v2
+        sx, sy = x2 - x1, y2 - y1
+        length = math.hypot(sx, sy) or 1.0
+        along = ((xs - x1) * sx + (ys - y1) * sy) / length
+        across = ((xs - x1) * sy - (ys - y1) * sx) / length  # > 0 on the front side
+        near = (along >= 0) & (along <= length) & (np.abs(across) <= body.radius + grid.cell / 2)
+        if front_only:
+            near &= across > 0
+        order = np.argsort(np.abs(across[near]))
+        return tuple(int(c) for c in free[near][order])
 
     def _gun_cells(self, line) -> tuple[int, ...]:
         """Cells with a clear straight shot at the line's middle, nearest first."""
