@@ -419,7 +419,8 @@ class LevelPlanner:
             words = f"the teleporter in {where}"
         else:
             words = _mechanism_words(mech, action.kind, where)
-        return Step(action.kind, mech.line if mech else None, action.thing, action.key,
+        kind = "exit" if mech is not None and mech.is_exit else action.kind
+        return Step(kind, mech.line if mech else None, action.thing, action.key,
                     tuple(mech.heights) if mech else (), stand, action.facing, action.aim, region, words)
 
 

@@ -1,0 +1,91 @@
+"""The causal plan on small maps: each kind of machinery on the way to the exit is used."""
+
+from __future__ import annotations
+
+from vdsg.doom.levelplan import LevelPlanner
+from tests.navigator.synthetic import Room, Special, build_map
+
+EXIT_SWITCH = 11
+
+
+def _plan(rooms, specials, things=(), start=(64, 64)):
+    return LevelPlanner(build_map(rooms, tuple(specials), things, start=start)).plan()
+
+
+def _door_between(special_on_faces=None, tag=0):
+    """Room A (start), a closed door sector, room B with the exit switch on its east wall."""
+    rooms = [Room(0, 0, 256, 256), Room(256, 96, 272, 160, ceiling=0, tag=tag), Room(272, 0, 528, 256)]
+    specials = [Special(528, 112, 528, 144, EXIT_SWITCH, front=2)]
+    if special_on_faces:
+        specials += [Special(256, 96, 256, 160, special_on_faces, front=0),
+                     Special(272, 96, 272, 160, special_on_faces, front=2)]
+    return rooms, specials
+
+
+def test_a_keyed_door_needs_its_key_first():
+    rooms, specials = _door_between(26)
+    plan = _plan(rooms, specials, things=((5, 200, 200),))
+    assert plan.reachable and [s.kind for s in plan.steps] == ["key", "push", "exit"]
+    assert plan.keys_needed == ["blue"] and plan.steps[1].line is not None
+    assert plan.sentence().startswith("to the exit: the blue key in") and "blue door" in plan.sentence()
+    locked = _plan(rooms, specials)
+    assert not locked.reachable and "blue" in locked.missing
+
+
+def test_a_remote_switch_opens_the_door_by_tag():
+    rooms, specials = _door_between(tag=7)
+    specials.append(Special(0, 96, 0, 160, 103, tag=7, front=0))
+    plan = _plan(rooms, specials)
+    assert [s.kind for s in plan.steps] == ["switch", "exit"]
+    assert plan.steps[0].sectors == (1,) and plan.steps[0].facing_deg is not None
+    assert "switch that opens a door" in plan.sentence()
+    assert not _plan(*_door_between(tag=7)).reachable
+
+
+def test_a_lift_lowered_by_a_switch_is_ridden_up():
+    rooms = [Room(0, 0, 256, 256, ceiling=256), Room(256, 64, 320, 192, floor=96, ceiling=256, tag=5),
+             Room(320, 0, 576, 256, floor=96, ceiling=256)]
+    specials = [Special(0, 96, 0, 160, 62, tag=5, front=0),
+                Special(576, 112, 576, 144, EXIT_SWITCH, front=2)]
+    plan = _plan(rooms, specials)
+    assert [s.kind for s in plan.steps] == ["switch", "exit"]
+    assert "lowers a lift" in plan.steps[0].words
+    assert not _plan(rooms, specials[1:]).reachable
+
+
+def test_a_teleporter_crosses_to_a_room_with_no_other_way_in():
+    rooms = [Room(0, 0, 256, 256), Room(256, 96, 320, 160), Room(600, 0, 856, 256, tag=3)]
+    specials = [Special(256, 96, 256, 160, 97, tag=3, front=0),
+                Special(856, 112, 856, 144, EXIT_SWITCH, front=2)]
+    plan = _plan(rooms, specials, things=((14, 700, 128),))
+    assert [s.kind for s in plan.steps] == ["teleport", "exit"]
+    assert not _plan(rooms, specials).reachable  # no destination thing: the missing piece
+    assert "exit line" in _plan(rooms, specials).missing
+
+
+def test_a_walk_over_line_opens_a_door_elsewhere():
+    rooms, specials = _door_between(tag=4)
+    rooms.append(Room(0, 256, 256, 512))
+    specials.append(Special(0, 256, 256, 256, 2, tag=4, front=0))
+    plan = _plan(rooms, specials)
+    assert [s.kind for s in plan.steps] == ["walk", "exit"]
+    assert "line to cross that opens a door" in plan.sentence()
+
+
+def test_a_floor_raised_by_a_switch_bridges_a_pit():
+    rooms = [Room(0, 0, 256, 256), Room(256, 0, 384, 256, floor=-128, tag=6), Room(384, 0, 640, 256)]
+    specials = [Special(0, 96, 0, 160, 18, tag=6, front=0),
+                Special(640, 112, 640, 144, EXIT_SWITCH, front=2)]
+    plan = _plan(rooms, specials)
+    assert [s.kind for s in plan.steps] == ["switch", "exit"]
+    assert "raises a floor" in plan.steps[0].words
+    assert not _plan(rooms, specials[1:]).reachable
+
+
+def test_the_secret_exit_only_when_no_normal_exit_is_reachable():
+    rooms, specials = _door_between(26)
+    specials.append(Special(0, 96, 0, 160, 51, front=0))
+    plan = _plan(rooms, specials)
+    assert plan.reachable and plan.secret
+    with_key = _plan(rooms, specials, things=((5, 200, 200),))
+    assert with_key.reachable and not with_key.secret
