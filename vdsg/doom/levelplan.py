@@ -115,6 +115,10 @@ class LevelPlanner:
                 continue
             if mech.is_teleport and mech.destination is None:
                 continue
+            if row.trigger == "kill":  # bosses die wherever they are met: planned from the start
+                out.append(_Action("kill", mech, None, None, tuple(self.start_cells), None,
+                                   self.start_point))
+                continue
             line = self.map.linedefs[mech.line]
             if row.trigger in (sp.SWITCH, sp.PUSH):
                 place = stand_place(grid, line, body, "switch")
@@ -417,10 +421,12 @@ class LevelPlanner:
             words = "the secret exit" if mech.secret_exit else "the exit"
         elif action.kind == "teleport":
             words = f"the teleporter in {where}"
+        elif action.kind == "kill":
+            words = "kill the bosses (their death lowers a floor or opens a door)"
         else:
             words = _mechanism_words(mech, action.kind, where)
         kind = "exit" if mech is not None and mech.is_exit else action.kind
-        return Step(kind, mech.line if mech else None, action.thing, action.key,
+        return Step(kind, mech.line if mech and mech.line >= 0 else None, action.thing, action.key,
                     tuple(mech.heights) if mech else (), stand, action.facing, action.aim, region, words)
 
 

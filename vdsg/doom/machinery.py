@@ -28,6 +28,8 @@ from vdsg.doom.specials import KEY_THINGS, TELEPORT_DESTINATION, Special
 from vdsg.doom.wad import DoomMap, Linedef
 from vdsg.navigator.geometry import scanline_crossings
 
+BOSS_TAGS = (666, 667)
+BOSS_DEATH = Special(0, "kill", False, sp.TAGGED, sp.FLOOR, "LNF")
 DOOR_OPEN_GAP = 4.0  # a door stops this far below its lowest neighbouring ceiling
 HEIGHT_TOLERANCE = 1.0  # live heights within this of a state's height are at that state
 
@@ -112,6 +114,7 @@ class Machinery:
             if row is None or not row.player_can_trigger:
                 continue
             self.mechanisms[line.index] = self._resolve(line, row)
+        self._boss_sectors()
         self.keys = tuple(KeyItem(KEY_THINGS[t.type], t.index, t.x, t.y) for t in doom_map.things
                           if t.type in KEY_THINGS and t.present_at(skill))
         # Per sector, the lines that move it, and what it is (for state_of).
@@ -119,6 +122,23 @@ class Machinery:
         for mech in self.mechanisms.values():
             for sector in mech.heights:
                 self.movers.setdefault(sector, []).append(mech.line)
+
+    def _boss_sectors(self) -> None:
+        """Sectors tagged 666 or 667 that no line moves: the engine moves them when a map's bosses
+        all die (a floor lowers to LNF, a closed door opens). Planned as a mechanism keyed by the
+        negated tag, set off by killing the bosses."""
+        lined = {line.tag for line in self.map.linedefs if line.special}
+        for tag in BOSS_TAGS:
+            sectors = self.by_tag.get(tag, []) if tag not in lined else []
+            heights = {}
+            for sector in sectors:
+                floor, ceiling = float(self.floors[sector]), float(self.ceilings[sector])
+                if ceiling - floor <= HEIGHT_TOLERANCE:
+                    heights[sector] = ((floor, max(ceiling, self.door_open_ceiling(sector))),)
+                elif self.lnf(sector) < floor:
+                    heights[sector] = ((self.lnf(sector), ceiling),)
+            if heights:
+                self.mechanisms[-tag] = Mechanism(-tag, BOSS_DEATH, tuple(heights), heights)
 
     # ----- resolution --------------------------------------------------------------------------
 
