@@ -15,7 +15,7 @@ import time
 
 import vizdoom
 
-from vdsg.doom.levelplan import LevelPlanner
+from vdsg.doom.levelplan import precheck
 from vdsg.doom.wad import load_map
 
 FREEDOOM1 = [f"E{e}M{m}" for e in range(1, 5) for m in range(1, 10)]
@@ -37,10 +37,10 @@ def main(argv=None) -> int:
     unreachable = 0
     for wad, name in todo:
         t0 = time.perf_counter()
-        planner = LevelPlanner(load_map(os.path.join(folder, wad), name), args.skill)
-        plan = planner.plan()
+        plan, _ = precheck(load_map(os.path.join(folder, wad), name), args.skill)
         took = time.perf_counter() - t0
         status = ("secret" if plan.secret else "reachable") if plan.reachable else "UNREACHABLE"
+        status += "*" if plan.relaxed else ""
         unreachable += not plan.reachable
         keys = ",".join(plan.keys_needed) or "-"
         print(f"{wad:<14}{name:<7}{status:<12}{len(plan.steps):>6}{keys:>18}{plan.searched:>8}"
@@ -48,7 +48,8 @@ def main(argv=None) -> int:
         if args.plans:
             print(f"    {plan.sentence()}")
         sys.stdout.flush()
-    print(f"{len(todo) - unreachable}/{len(todo)} maps reachable at skill {args.skill}")
+    print(f"{len(todo) - unreachable}/{len(todo)} maps reachable at skill {args.skill}"
+          " (* reachable only on the grid relaxed by half a cell)")
     return 0
 
 

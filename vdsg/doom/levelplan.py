@@ -19,6 +19,7 @@ whose effect joins regions anywhere, up to `SEARCH_LIMIT` states.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections import deque
 from dataclasses import dataclass, field
@@ -27,6 +28,7 @@ import numpy as np
 
 from vdsg.doom import specials as sp
 from vdsg.doom.doors import stand_place
+from vdsg.doom.grid import doom_body
 from vdsg.doom.machinery import Machinery, Mechanism
 from vdsg.doom.regions import Regions
 from vdsg.doom.wad import DoomMap
@@ -66,6 +68,9 @@ class Plan:
     steps: list[Step] = field(default_factory=list)
     missing: str = ""  # for an unreachable exit: what the search could not get past
     searched: int = 0
+    # True when the exit was reached only on the relaxed grid (see `precheck`): some passage on
+    # the way is narrower than the grid resolves at the body's full radius.
+    relaxed: bool = False
 
     @property
     def keys_needed(self) -> list[str]:
@@ -428,6 +433,30 @@ class LevelPlanner:
         kind = "exit" if mech is not None and mech.is_exit else action.kind
         return Step(kind, mech.line if mech and mech.line >= 0 else None, action.thing, action.key,
                     tuple(mech.heights) if mech else (), stand, action.facing, action.aim, region, words)
+
+
+def relaxed_body(body=None):
+    """The body with its radius reduced by half a cell: on a grid of cell centres a passage the body
+    fits through can still have no centre a full radius from both walls; this one never closes such
+    a passage (and may open a slightly narrower one)."""
+    body = body or doom_body()
+    return dataclasses.replace(body, radius=body.radius - body.cell / 2.0)
+
+
+def precheck(doom_map: DoomMap, skill: int = 3, body=None) -> tuple[Plan, LevelPlanner]:
+    """The plan on the grid at the body's full radius; when that finds no exit, on the relaxed grid
+    (then `plan.relaxed` is True). The planner that made the plan comes with it."""
+    planner = LevelPlanner(doom_map, skill, body)
+    plan = planner.plan()
+    if plan.reachable:
+        return plan, planner
+    wide = LevelPlanner(doom_map, skill, relaxed_body(body))
+    second = wide.plan()
+    if second.reachable:
+        second.relaxed = True
+        second.searched += plan.searched
+        return second, wide
+    return plan, planner
 
 
 def _mechanism_words(mech: Mechanism, kind: str, where: str) -> str:
