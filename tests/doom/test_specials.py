@@ -111,7 +111,13 @@ def test_teleporter_lands_on_the_destination_thing_in_the_tagged_sector():
     assert mech.destination.sector == 1
 
 
-def test_a_tagged_special_with_tag_zero_moves_nothing():
+def test_a_tagged_mover_with_tag_zero_moves_nothing():
     m = _room_with(Room(256, 96, 272, 160, ceiling=0), 103, tag=0)
     mech = next(x for x in m.mechanisms.values() if x.special.number == 103)
     assert mech.sectors == () and not mech.opens_way
+
+
+def test_a_teleporter_with_tag_zero_lands_in_an_untagged_sector():
+    m = _room_with(Room(600, 0, 800, 200), 97, tag=0, things=((14, 700, 100),))
+    mech = next(x for x in m.mechanisms.values() if x.special.number == 97)
+    assert mech.destination is not None and mech.destination.sector == 1

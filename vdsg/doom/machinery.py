@@ -11,8 +11,10 @@ moment the line fires when nothing else has moved first.
 lift's (or a moving floor's) states the sector is in now.
 
 Differences from ViZDoom (ZDoom-derived) that matter here, planned the vanilla way:
-- a tagged special with tag 0 moves every untagged sector in vanilla; ZDoom does not (for doors it
-  takes the line's back sector). Freedoom never relies on either; the planner moves nothing.
+- a tagged special with tag 0 moves every untagged sector in vanilla; ZDoom's translation differs
+  (a door takes the line's back sector). The planner moves nothing for such a line, except for a
+  teleporter: with tag 0 it looks for its destination among the untagged sectors, as vanilla does
+  (Freedoom has maps whose start is left only through such teleporters).
 - special 40 raises the ceiling only in vanilla (the floor request is refused by the busy sector).
 """
 
@@ -145,7 +147,7 @@ class Machinery:
     def _resolve(self, line: Linedef, row: Special) -> Mechanism:
         if row.target == sp.BACK:
             sectors = () if line.back is None else (line.back,)
-        elif row.target == sp.TAGGED and line.tag != 0:
+        elif row.target == sp.TAGGED and (line.tag != 0 or row.action == sp.TELEPORT):
             sectors = tuple(self.by_tag.get(line.tag, ()))
         else:
             sectors = ()
@@ -278,9 +280,11 @@ class Machinery:
         for thing in self.map.things:
             if thing.type != TELEPORT_DESTINATION:
                 continue
-            sector = self.sector_at(thing.x, thing.y)
-            if sector in tagged and sector not in found:
-                found[sector] = Destination(thing.index, thing.x, thing.y, thing.angle_deg, sector)
+            # A thing on a sector's edge (common for destinations) belongs to whichever side the
+            # engine's BSP puts it on; any sector touching it within a unit is accepted.
+            for sector in self._sectors_near(thing.x, thing.y):
+                if sector in tagged and sector not in found:
+                    found[sector] = Destination(thing.index, thing.x, thing.y, thing.angle_deg, sector)
         for sector in sorted(found):
             return found[sector]
         return None
@@ -296,6 +300,14 @@ class Machinery:
         best = int(np.flatnonzero(west)[np.argmax(xs[west])])
         line = self.map.linedefs[int(idx[best])]
         return line.front if upward[best] else line.back
+
+    def _sectors_near(self, x: float, y: float) -> list[int]:
+        out = []
+        for dx, dy in ((0, 0), (1, 0), (-1, 0), (0, 1), (0, -1)):
+            sector = self.sector_at(x + dx, y + dy)
+            if sector is not None and sector not in out:
+                out.append(sector)
+        return out
 
     @property
     def exits(self) -> list[Mechanism]:
