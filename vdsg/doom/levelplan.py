@@ -27,7 +27,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from vdsg.doom import specials as sp
-from vdsg.doom.doors import stand_place
+from vdsg.doom.doors import USE_MARGIN, stand_place
 from vdsg.doom.grid import doom_body
 from vdsg.doom.machinery import Machinery, Mechanism
 from vdsg.doom.regions import Regions
@@ -128,6 +128,7 @@ class LevelPlanner:
             if row.trigger in (sp.SWITCH, sp.PUSH):
                 place = stand_place(grid, line, body, "switch")
                 cells = tuple(c.iy * grid.nx + c.ix for c in place.cells)
+                cells += tuple(c for c in self._use_cells(line) if c not in set(cells))
                 out.append(_Action(row.trigger, mech, row.key, None, cells, place.facing_deg, place.aim))
             elif row.trigger == sp.WALK:
                 cells = self._walk_cells(line, front_only=mech.is_teleport)
@@ -137,6 +138,24 @@ class LevelPlanner:
                 cells = self._gun_cells(line)
                 out.append(_Action("gun", mech, None, None, cells, None, line.midpoint))
         return out
+
+    def _use_cells(self, line) -> tuple[int, ...]:
+        """Free cells on the line's front side whose centre is within the use range of some point
+        of it (a USE aimed at that point reaches it: the cells beside a short switch in a recess,
+        which the square-on stand place misses), nearest first."""
+        grid, body = self.regions.grid, self.regions.body
+        free = np.flatnonzero(self.regions.free)
+        xs = grid.origin[0] + (free % grid.nx + 0.5) * grid.cell
+        ys = grid.origin[1] + (free // grid.nx + 0.5) * grid.cell
+        (x1, y1), (x2, y2) = line.v1, line.v2
+        sx, sy = x2 - x1, y2 - y1
+        length2 = (sx * sx + sy * sy) or 1.0
+        t = np.clip(((xs - x1) * sx + (ys - y1) * sy) / length2, 0.0, 1.0)
+        dist = np.hypot(xs - (x1 + t * sx), ys - (y1 + t * sy))
+        across = ((xs - x1) * sy - (ys - y1) * sx) / math.sqrt(length2)
+        near = (across > 0) & (dist <= body.use_range - USE_MARGIN)
+        order = np.argsort(dist[near])
+        return tuple(int(c) for c in free[near][order])
 
     def _walk_cells(self, line, front_only: bool) -> tuple[int, ...]:
         """Free cells from which one step takes the body's centre over the line (within the body's
@@ -431,8 +450,13 @@ class LevelPlanner:
         else:
             words = _mechanism_words(mech, action.kind, where)
         kind = "exit" if mech is not None and mech.is_exit else action.kind
+        facing = action.facing
+        if facing is not None and cell is not None:  # face the line's middle from where one stands
+            cx, cy = grid.centre(cell)
+            facing = math.degrees(math.atan2(action.aim[1] - cy, action.aim[0] - cx)) % 360.0
+        stand = (grid.centre(cell), *(p for p in stand if p != grid.centre(cell)))
         return Step(kind, mech.line if mech and mech.line >= 0 else None, action.thing, action.key,
-                    tuple(mech.heights) if mech else (), stand, action.facing, action.aim, region, words)
+                    tuple(mech.heights) if mech else (), stand, facing, action.aim, region, words)
 
 
 def relaxed_body(body=None):
