@@ -126,19 +126,17 @@ class Machinery:
                 self.movers.setdefault(sector, []).append(mech.line)
 
     def _boss_sectors(self) -> None:
-        """Sectors tagged 666 or 667 that no line moves: the engine moves them when a map's bosses
-        all die (a floor lowers to LNF, a closed door opens). Planned as a mechanism keyed by the
+        """Sectors tagged 666 or 667: the engine moves them when a map's bosses all die (a floor
+        lowers to LNF; a closed door with nothing lower around opens), whatever lines also do. Planned as a mechanism keyed by the
         negated tag, set off by killing the bosses."""
-        lined = {line.tag for line in self.map.linedefs if line.special}
         for tag in BOSS_TAGS:
-            sectors = self.by_tag.get(tag, []) if tag not in lined else []
             heights = {}
-            for sector in sectors:
+            for sector in self.by_tag.get(tag, []):
                 floor, ceiling = float(self.floors[sector]), float(self.ceilings[sector])
-                if ceiling - floor <= HEIGHT_TOLERANCE:
-                    heights[sector] = ((floor, max(ceiling, self.door_open_ceiling(sector))),)
-                elif self.lnf(sector) < floor:
+                if self.lnf(sector) < floor:
                     heights[sector] = ((self.lnf(sector), ceiling),)
+                elif ceiling - floor <= HEIGHT_TOLERANCE:
+                    heights[sector] = ((floor, max(ceiling, self.door_open_ceiling(sector))),)
             if heights:
                 self.mechanisms[-tag] = Mechanism(-tag, BOSS_DEATH, tuple(heights), heights)
 
