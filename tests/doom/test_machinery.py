@@ -89,3 +89,19 @@ def test_the_secret_exit_only_when_no_normal_exit_is_reachable():
     assert plan.reachable and plan.secret
     with_key = _plan(rooms, specials, things=((5, 200, 200),))
     assert with_key.reachable and not with_key.secret
+
+
+def test_a_boss_sector_opens_when_the_bosses_die():
+    rooms, specials = _door_between(tag=666)
+    plan = _plan(rooms, specials)
+    assert [s.kind for s in plan.steps] == ["kill", "exit"] and plan.steps[0].line is None
+    assert "kill the bosses" in plan.sentence()
+
+
+def test_a_step_says_where_to_stand_and_which_way_to_face():
+    rooms, specials = _door_between(tag=7)
+    specials.append(Special(0, 96, 0, 160, 103, tag=7, front=0))
+    switch = _plan(rooms, specials).steps[0]
+    x, y = switch.stand[0]
+    assert 0 < x <= 64 and switch.aim[0] == 0.0 and 96 <= switch.aim[1] <= 160  # on the switch
+    assert 90 < switch.facing_deg < 270  # facing west, at the switch
