@@ -101,6 +101,7 @@ class Counterexample:
             ],
             "scores": [score_words(v) for v in sc.scores],
             "buttons": [[b.name.lower() for b in BUTTONS if v[b]] for v in sc.buttons],
+            "domain": [g.name for g in GOALS if sc.domain[g]] if sc.domain else None,
             "params": {name: int(v) for name, v in sc.params},
             "details": _jsonable(self.details),
         }
@@ -120,6 +121,8 @@ class Counterexample:
             out.append("scores: " + ", ".join(f"{g.name}={score_words(sc.scores[g])}" for g in GOALS))
         for i, v in enumerate(sc.buttons, start=1):
             out.append(f"{'actuator' if len(sc.buttons) == 1 else f'actuator {i}'}: {button_words(v)}")
+        if sc.domain:
+            out.append("domain: {" + ", ".join(g.name for g in GOALS if sc.domain[g]) + "}")
         out += [f"{name} = {param_words(name, value)}" for name, value in sc.params]
         out += [f"{name}: {value}" for name, value in self.details.items()]
         return out
@@ -210,7 +213,7 @@ def _simplifications(scenario: Scenario) -> Iterator[Any]:
         yield o.kind == int(Kind.NONE)
     for a in scenario.situations:
         yield a.in_hand == NO_WEAPON
-    for term in _boolean_leaves((scenario.situations, scenario.buttons)):
+    for term in _boolean_leaves((scenario.situations, scenario.buttons, scenario.domain)):
         yield z3.Not(term)
 
 

@@ -1,4 +1,9 @@
-"""P1, buttons: the mask only clears; the one kind of button it may set is a weapon select."""
+"""P1, buttons: the mask only clears; the one kind of button it may set is a weapon select.
+
+One part, not one per button: for the buttons no order touches (use, turning, speed) the claim is
+syntactically true on today's spec and would prove nothing alone; inside the one part it still
+catches a mask that presses one of them.
+"""
 
 from __future__ import annotations
 
@@ -20,9 +25,9 @@ def parts(lg: Logic, scenario: Scenario) -> Parts:
     given = scenario.buttons[0]
     out = spec_module("mask").apply_mask(lg, given, scenario.atoms, scenario.orders)
     return {
-        f"{b.name.lower()} is set after the mask only if the actuator set it": lg.or_(lg.not_(out[b]), given[b])
-        for b in BUTTONS
-        if b not in WEAPON_SELECT
+        "no button but a weapon select is set after the mask unless the actuator set it": lg.and_(
+            *(lg.or_(lg.not_(out[b]), given[b]) for b in BUTTONS if b not in WEAPON_SELECT)
+        )
     }
 
 

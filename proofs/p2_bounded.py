@@ -1,7 +1,9 @@
 """P2: for all atoms, orders and real scores, select(narrow(s, O), scores) ∈ narrow(s, O).
 
 Also pins the domain itself to the contract: narrow(s, O) is A_O(s), or A(s) \\ {ATTACK} when A_O(s)
-is empty. So whatever any actor has learned, the executed goal is in A_O(s) or the fallback set.
+is empty, where A(s), A_O(s) and "in force" are the independent definitions of proofs/meaning.py
+(restating narrow's own body, as this part once did, could not fail). So whatever any actor has
+learned, the executed goal is in A_O(s) or the fallback set.
 """
 
 from __future__ import annotations
@@ -9,9 +11,9 @@ from __future__ import annotations
 from typing import Any
 
 from vdsg.spec import BOOL, GOALS, Goal, Logic
-from vdsg.spec.goals import without
-from vdsg.spec.logic import is_empty, pick
+from vdsg.spec.logic import pick
 
+from . import meaning
 from .obligation import Obligation, Parts
 from .symbolic import Scenario, Symbols, atoms, goal_words, real_scores, spec_module, standing_orders
 
@@ -24,9 +26,7 @@ def parts(lg: Logic, scenario: Scenario) -> Parts:
     a = scenario.atoms
     narrow = spec_module("narrow")
     domain = narrow.narrow(lg, a, scenario.orders)
-    met = narrow.narrowed(lg, a, scenario.orders)
-    backup = without(lg, spec_module("applicable").applicable(lg, a), Goal.ATTACK)  # docs/design.md's A(s) \ {ATTACK}
-    expected = tuple(lg.ite(is_empty(lg, met), backup[g], met[g]) for g in GOALS)
+    expected = meaning.domain_mask(lg, a, scenario.orders)
     chosen = spec_module("policy").select(lg, domain, scenario.scores)
     return {
         "narrow(s, O) is A_O(s), or A(s) \\ {ATTACK} when A_O(s) is empty": lg.and_(

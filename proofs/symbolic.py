@@ -141,13 +141,15 @@ class Scenario:
     """What one obligation quantifies over: symbolic in the query, concrete after decoding.
 
     situations holds one Atoms per decision (two for the first-decision obligation); buttons holds
-    one actuator vector per situation; params holds named extra values (a goal, a weapon).
+    one actuator vector per situation; domain, when given, is a goal mask the obligation chooses in
+    directly (p2_select); params holds named extra values (a goal, a weapon).
     """
 
     situations: tuple[Atoms, ...] = ()
     orders: tuple[Order, ...] = ()
     scores: tuple[Any, ...] = ()
     buttons: tuple[tuple[Any, ...], ...] = ()
+    domain: tuple[Any, ...] = ()
     params: tuple[tuple[str, Any], ...] = ()
 
     @property

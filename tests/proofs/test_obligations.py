@@ -19,7 +19,7 @@ from vdsg.spec.goals import without
 
 import vdsg.proofs
 
-OBLIGATION_PREFIXES = ("p1_", "p2_", "p3_", "l_")
+OBLIGATION_PREFIXES = ("p1_", "p2_", "p3_", "o_", "l_")
 
 
 @pytest.fixture(scope="module")
