@@ -52,6 +52,11 @@ class Query:
     build_seconds: float
 
     @property
+    def vacuous(self) -> tuple[str, ...]:
+        """The parts that are `true` before the solver runs (folded and z3-simplified): they prove nothing."""
+        return tuple(name for name, term in self.parts.items() if z3.is_true(term))
+
+    @property
     def negation(self) -> Any:
         return z3.Not(z3.And(*self.parts.values()))
 
@@ -135,6 +140,7 @@ class Result:
     build_seconds: float
     solve_seconds: float
     counterexample: Counterexample | None = None
+    vacuous: tuple[str, ...] = ()  # parts true before solving (Query.vacuous)
 
     @property
     def proved(self) -> bool:
@@ -155,6 +161,7 @@ class Result:
             "build_seconds": round(self.build_seconds, 4),
             "solve_seconds": round(self.solve_seconds, 4),
             "counterexample": self.counterexample.to_json() if self.counterexample else None,
+            "vacuous_parts": list(self.vacuous),
         }
 
 
@@ -174,12 +181,12 @@ def discharge(obligation: Obligation, timeout_s: float = DEFAULT_TIMEOUT_S, quer
     answer = solver.check()
     build_s, solve_s = query.build_seconds, time.perf_counter() - started
     if answer == z3.unsat:
-        return Result(obligation, PROVED, build_s, solve_s)
+        return Result(obligation, PROVED, build_s, solve_s, vacuous=query.vacuous)
     if answer != z3.sat:
-        return Result(obligation, UNKNOWN, build_s, solve_s)
+        return Result(obligation, UNKNOWN, build_s, solve_s, vacuous=query.vacuous)
     example = replay(query, shrink(query, timeout_s))
     status = COUNTEREXAMPLE if example.reproduced else ENCODING_ERROR
-    return Result(obligation, status, build_s, solve_s, example)
+    return Result(obligation, status, build_s, solve_s, example, vacuous=query.vacuous)
 
 
 def discharge_all(obligations: Iterable[Obligation], timeout_s: float = DEFAULT_TIMEOUT_S) -> list[Result]:

@@ -12,7 +12,10 @@ from vdsg.spec import BOOL
 from tests.proofs.mutants import MUTANTS
 
 
-@pytest.mark.parametrize("mutant", MUTANTS, ids=[m.name for m in MUTANTS])
+CAUGHT = [m for m in MUTANTS if m.caught_by is not None]
+
+
+@pytest.mark.parametrize("mutant", CAUGHT, ids=[m.name for m in CAUGHT])
 def test_mutant_is_caught(mutant, monkeypatch):
     obligation = BY_ID[mutant.caught_by]
     mutant.inject(monkeypatch)
@@ -26,13 +29,23 @@ def test_mutant_is_caught(mutant, monkeypatch):
 
 
 def test_every_obligation_has_a_mutant_it_catches():
-    assert {m.caught_by for m in MUTANTS} == {ob.id for ob in OBLIGATIONS}
+    assert {m.caught_by for m in CAUGHT} == {ob.id for ob in OBLIGATIONS}
+
+
+def test_an_equivalent_mutant_says_why():
+    assert all(bool(m.equivalent) == (m.caught_by is None) for m in MUTANTS)
 
 
 def test_every_target_is_a_spec_name_in_use():
-    import importlib
-
     for m in MUTANTS:
-        for target in m.targets:
-            module, attribute = target.split(".")
-            assert callable(getattr(importlib.import_module(f"vdsg.spec.{module}"), attribute)), target
+        for module, attribute, value in m.patches():
+            current = getattr(module, attribute)  # raises if the name is not there
+            assert callable(current) == callable(value) and (callable(value) or type(current) is type(value)), attribute
+
+
+def test_applied_restores_the_spec():
+    m = next(m for m in MUTANTS if m.more)
+    before = [getattr(mod, a) for mod, a, _ in m.patches()]
+    with m.applied():
+        assert [getattr(mod, a) for mod, a, _ in m.patches()] == [v for _, _, v in m.patches()]
+    assert [getattr(mod, a) for mod, a, _ in m.patches()] == before

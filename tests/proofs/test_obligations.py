@@ -43,7 +43,7 @@ def test_registry_lists_every_obligation_module_once():
 def test_check_spec_prints_the_table_and_exits_0(capsys):
     assert main(["check-spec"]) == 0
     out = capsys.readouterr().out
-    assert out.splitlines()[0].split() == ["obligation", "proposition", "result", "time"]
+    assert out.splitlines()[0].split() == ["obligation", "proposition", "result", "time", "vacuous"]
     for ob in OBLIGATIONS:
         row = next(line for line in out.splitlines() if line.startswith(ob.id + " "))
         assert row.split()[1:3] == [ob.proposition, "proved"]
@@ -171,3 +171,32 @@ def test_an_undecided_obligation_fails(monkeypatch, capsys):
     monkeypatch.setattr(discharge_mod, "make_solver", lambda timeout_s: Undecided())
     assert main(["check-spec", "--only", "p3_receipt_iff"]) == 1
     assert "UNKNOWN: z3 could not decide p3_receipt_iff" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("obligation", [ob.id for ob in OBLIGATIONS])
+def test_no_part_is_true_before_the_solver_runs(obligation):
+    """A part that folds and z3-simplifies to `true` cannot fail: it proves nothing about the spec."""
+    query = discharge_mod.pose(BY_ID[obligation])
+    assert query.vacuous == ()
+    assert not z3.is_true(z3.simplify(z3.And(*query.parts.values())))
+
+
+def test_a_vacuous_part_is_reported(monkeypatch, capsys):
+    """The old receipt obligation (receipt_status compared with spec.precondition, which it calls) is flagged."""
+    from vdsg.proofs import p3_receipt_iff
+    from vdsg.proofs.obligation import Obligation
+
+    receipts = importlib.import_module("vdsg.spec.receipts")
+    orders = importlib.import_module("vdsg.spec.orders")
+    old = Obligation(
+        id="p3_receipt_iff", proposition="P3", statement="the receipt agrees with spec.precondition",
+        quantify=p3_receipt_iff.quantify,
+        parts=lambda lg, sc: {"receipt ⇔ precondition": lg.and_(
+            *(receipts.receipt_status(lg, o, sc.atoms) == orders.precondition(lg, o, sc.atoms) for o in sc.orders))},
+    )
+    monkeypatch.setitem(BY_ID, "p3_receipt_iff", old)
+    monkeypatch.setattr(importlib.import_module("vdsg.proofs.registry"), "OBLIGATIONS", (old,))
+    assert main(["check-spec", "--only", "p3_receipt_iff"]) == 0
+    out = capsys.readouterr().out
+    assert "WARNING: p3_receipt_iff: part `receipt ⇔ precondition` simplifies to true before solving" in out
+    assert out.splitlines()[1].split()[-1] == "1"

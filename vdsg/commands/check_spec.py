@@ -80,14 +80,18 @@ def report(results: Sequence[Any], z3_version: str) -> dict[str, Any]:
         "opaque_orders": 1,
         "proved": all(r.proved for r in results),
         "seconds": round(sum(r.seconds for r in results), 4),
+        "vacuous_parts": sum(len(r.vacuous) for r in results),
         "obligations": [r.to_json() for r in results],
     }
 
 
 def print_table(results: Sequence[Any], z3_version: str, out: TextIO) -> None:
-    rows = [("obligation", "proposition", "result", "time")]
-    rows += [(r.obligation.id, r.obligation.proposition, r.status, f"{r.seconds * 1000:.0f} ms") for r in results]
-    widths = [max(len(row[i]) for row in rows) for i in range(4)]
+    rows = [("obligation", "proposition", "result", "time", "vacuous")]
+    rows += [
+        (r.obligation.id, r.obligation.proposition, r.status, f"{r.seconds * 1000:.0f} ms", str(len(r.vacuous)))
+        for r in results
+    ]
+    widths = [max(len(row[i]) for row in rows) for i in range(len(rows[0]))]
     for row in rows:
         print("  ".join(cell.ljust(w) for cell, w in zip(row, widths)).rstrip(), file=out)
     proved = sum(r.proved for r in results)
@@ -100,6 +104,10 @@ def print_table(results: Sequence[Any], z3_version: str, out: TextIO) -> None:
         "(standing sets of any size: proofs/PROPOSITIONS.md)",
         file=out,
     )
+    print("vacuous: parts of the obligation that are `true` before the solver runs, so prove nothing", file=out)
+    for r in results:
+        for name in r.vacuous:
+            print(f"WARNING: {r.obligation.id}: part `{name}` simplifies to true before solving", file=out)
     for r in results:
         if r.counterexample is not None:
             print(f"\n{r.status} to {r.obligation.id} ({r.obligation.proposition}: {r.obligation.statement})", file=out)
