@@ -255,8 +255,30 @@ def smt2(query: Query) -> str:
         f"; vdsg check-spec obligation {obligation.id} ({obligation.proposition})\n"
         f"; {obligation.statement}\n"
         "; the assertions are the variables' domain and the NEGATED property: the expected answer is unsat\n"
+        f"(set-logic {logic_of(query)})\n"
     )
     return header + solver.to_smt2()
+
+
+def logic_of(query: Query) -> str:
+    """The SMT-LIB logic of a query, from the sorts of its variables: quantifier-free, with integers,
+    reals or IEEE doubles as used. Naming it matters: without it cvc5 assumes every theory and
+    p3_first_decision takes it minutes instead of seconds."""
+    sorts: set[str] = set()
+    seen: set[int] = set()
+    todo = list(query.assertions)
+    while todo:
+        term = todo.pop()
+        if term.get_id() in seen:
+            continue
+        seen.add(term.get_id())
+        sorts.add(term.sort().kind())
+        todo.extend(term.children())
+    if z3.Z3_FLOATING_POINT_SORT in sorts:
+        return "QF_FPLIA" if z3.Z3_REAL_SORT not in sorts else "QF_FPLIRA"
+    if z3.Z3_REAL_SORT in sorts:
+        return "QF_LIRA" if z3.Z3_INT_SORT in sorts else "QF_LRA"
+    return "QF_LIA" if z3.Z3_INT_SORT in sorts else "QF_UF"
 
 
 def param_words(name: str, value: int) -> str:
