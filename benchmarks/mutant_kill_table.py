@@ -65,8 +65,14 @@ def main() -> int:
     from tests.proofs.mutants import MUTANTS
 
     started = time.perf_counter()
+    rows = []
     with ProcessPoolExecutor(max_workers=args.jobs) as pool:
-        rows = sorted(pool.map(kills, [(i, args.proofs_ref) for i in range(len(MUTANTS))]))
+        for index, killed, seconds in pool.map(kills, [(i, args.proofs_ref) for i in range(len(MUTANTS))]):
+            rows.append((index, killed, seconds))
+            if not args.json:  # progress on stderr: a full table takes minutes on a busy machine
+                print(f"[{len(rows)}/{len(MUTANTS)}] {MUTANTS[index].name}: {', '.join(killed) or '-'} ({seconds:.0f} s)",
+                      file=sys.stderr, flush=True)
+    rows.sort()
     wall = time.perf_counter() - started
     real = [(MUTANTS[i], killed) for i, killed, _ in rows if MUTANTS[i].equivalent is None]
     equivalent = [(MUTANTS[i], killed) for i, killed, _ in rows if MUTANTS[i].equivalent is not None]
