@@ -19,7 +19,7 @@ from vdsg.engines.base import Pose
 from vdsg.engines.fake import FAKE_UNITS
 from vdsg.errors import MemoryFileError, RecordError
 from vdsg.facts import Arm, Enemy, Facts, Pickup, PickupKind
-from vdsg.record import RecordWriter
+from vdsg.record import GENESIS, line_hash
 from vdsg.spec import GOALS, Goal, Weapon
 
 SCALE = Scale.of(FAKE_UNITS)  # 10 units a metre, 20 tics a second, full health 100
@@ -37,8 +37,31 @@ def decision(n: int, atoms: dict, goal: str, taken: float = 0.0, enemy_at: float
     return line
 
 
+class ChainedLines:
+    """Hand-built record lines with their SHA-256 chain, as the memory reads them (the memory reads
+    only the fields it learns from, so these lines carry just those: the real writer would refuse
+    a line short of the record's schema)."""
+
+    def __init__(self, path: Path) -> None:
+        self.path, self.prev, self.data = path, GENESIS, b""
+
+    def __enter__(self) -> "ChainedLines":
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.path.write_bytes(self.data)
+
+    def header(self, fields: dict) -> None:
+        self.write({"type": "header", "format": "vdsg-record/2", **fields})
+
+    def write(self, line: dict) -> None:
+        body = json.dumps({**line, "prev": self.prev}, separators=(",", ":")).encode()
+        self.prev = line_hash(body)
+        self.data += body + b"\n"
+
+
 def write_record(path: Path, decisions: list[dict], summary: dict) -> Path:
-    with RecordWriter(path) as record:
+    with ChainedLines(path) as record:
         record.header({"units": vars(FAKE_UNITS), "seed": 1})
         for line in decisions:
             record.write(line)
@@ -160,7 +183,7 @@ def test_a_record_refused_half_way_leaves_the_memory_as_it_was(tmp_path):
     before = memory.to_json()
     good = [decision(0, QUIET, "EXPLORE"), decision(1, QUIET, "EXPLORE")]
     path = tmp_path / "two.jsonl"
-    with RecordWriter(path) as record:
+    with ChainedLines(path) as record:
         record.header({"units": vars(FAKE_UNITS), "seed": 1})
         for line in good:
             record.write(line)
