@@ -1,4 +1,4 @@
-"""The mutant kill table: every deliberately broken spec (tests/proofs/mutants.py) against every obligation.
+"""The mutant kill table: every deliberately broken spec (proofs/mutants.py) against every obligation.
 
 For each mutant: the obligations that answer COUNTEREXAMPLE under it, and whether check-spec alone
 kills it (any obligation does). Equivalent mutants (no obligation can tell them from the spec, with
@@ -41,14 +41,15 @@ def use_proofs_from(ref: str | None) -> None:
     vdsg.proofs.__path__ = [str(folder)]
 
 
+from vdsg.proofs.mutants import MUTANTS  # noqa: E402  (this tree's mutants, whatever --proofs-ref names)
+
+
 def kills(args: tuple[int, str | None]) -> tuple[int, list[str], float]:
     """The obligations that find a counterexample under mutant `index`."""
     index, ref = args
     use_proofs_from(ref)
     from vdsg.proofs.discharge import COUNTEREXAMPLE, discharge
     from vdsg.proofs.registry import OBLIGATIONS
-
-    from tests.proofs.mutants import MUTANTS
 
     started = time.perf_counter()
     with MUTANTS[index].applied():
@@ -62,7 +63,6 @@ def main() -> int:
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args()
-    from tests.proofs.mutants import MUTANTS
 
     started = time.perf_counter()
     rows = []

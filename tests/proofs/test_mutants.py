@@ -1,4 +1,4 @@
-"""Each deliberately broken spec (tests/proofs/mutants.py) is caught by its obligation with a
+"""Each deliberately broken spec (proofs/mutants.py) is caught by its obligation with a
 counterexample that replays: it fails on the mutant and holds on the real spec."""
 
 from __future__ import annotations
@@ -9,7 +9,7 @@ from vdsg.proofs.discharge import COUNTEREXAMPLE, discharge
 from vdsg.proofs.registry import BY_ID, OBLIGATIONS
 from vdsg.spec import BOOL
 
-from tests.proofs.mutants import MUTANTS
+from vdsg.proofs.mutants import MUTANTS
 
 
 CAUGHT = [m for m in MUTANTS if m.caught_by is not None]

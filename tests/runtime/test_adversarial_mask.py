@@ -21,7 +21,7 @@ from vdsg.actuator import Actuator
 from vdsg.console import Console
 from vdsg.engines.fake import FakeEngine
 from vdsg.engines.fake_situation import FakeSituation
-from vdsg.intake.desk import Desk
+from vdsg.intake import StandingOrders
 from vdsg.proofs.meaning import MOVEMENT, SELECT_OF_SLOT, SLOT
 from vdsg.record import RecordWriter
 from vdsg.referee import Referee
@@ -57,7 +57,7 @@ def play(tmp_path, orders, max_decisions=60):
     engine = Received(things=ARENA, give_at=dict(SHOTGUN_AT), timeout_tics=800)
     path = tmp_path / "record.jsonl"
     with RecordWriter(path) as record:
-        Referee(engine, FakeSituation(engine.units), RuleActor(engine.units), PressEverything(engine.units), Desk(),
+        Referee(engine, FakeSituation(engine.units), RuleActor(engine.units), PressEverything(engine.units), StandingOrders(),
                 record=record, console=Console("quiet"), max_decisions=max_decisions).run(1, list(orders))
     rows = [json.loads(line) for line in path.read_text().splitlines()]
     return [r for r in rows if r["type"] == "decision"], engine.received
