@@ -22,6 +22,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "fuzz_orders",
     "play",
     "audit",
+    "keygen",
     "bench",
     "calibrate",
 )

@@ -22,7 +22,7 @@ from typing import Any, Mapping
 
 from vdsg import __version__
 from vdsg.errors import RecordError
-from vdsg.record_lines import FORMAT, Line, parse_line
+from vdsg.record_lines import FORMAT, Line, SummaryLine, parse_line
 
 GENESIS = hashlib.sha256(b"").hexdigest()
 
@@ -58,46 +58,98 @@ def default_path(root: Path = Path("runs")) -> Path:
 
 @dataclass
 class RecordWriter:
-    """Writes one record. Use as a context manager; `close()` without a summary leaves no summary."""
+    """Writes one record. Use as a context manager; `close()` without a summary leaves no summary.
+
+    Each line goes to the file in one unbuffered write, so a line is on its way to the disk when
+    `write` returns (nothing waits in a buffer to be lost or half-written at exit), and the file is
+    fsynced once the summary is written. A write that fails (a full disk) is undone back to the
+    last whole line where the file system allows it, and the writer takes no line after it: a kill
+    or a crash mid-write leaves at most one partial last line, never a partial line in the middle.
+
+    `signer` (vdsg/signing.py): the record ends with a signature line over its head and length,
+    written after the summary (or at `close()` for a run that ended without one)."""
 
     path: Path
-    _file: Any = None
+    signer: Any = None
+    _fd: int | None = None
     _prev: str = GENESIS
     lines: int = 0
+    size: int = 0  # bytes written, newlines included
+    signed: bool = False
+    _broken: str | None = None  # why the writer stopped taking lines
 
     def __post_init__(self) -> None:
         self.path = Path(self.path)
         try:
             self.path.parent.mkdir(parents=True, exist_ok=True)
-            self._file = open(self.path, "xb")
+            self._fd = os.open(self.path, os.O_WRONLY | os.O_CREAT | os.O_EXCL | os.O_APPEND, 0o644)
         except FileExistsError:
             raise RecordError(f"a record already exists at `{self.path}`; choose another --record path") from None
         except OSError as exc:
             raise RecordError(f"cannot write a record at `{self.path}`: {exc.strerror or exc}") from None
 
     def write(self, line: Line | Mapping[str, Any]) -> bytes:
-        """Append one line (with its `prev`), flush it, and return exactly the bytes written.
+        """Append one line (with its `prev`), and return exactly the bytes written.
 
         A typed line (vdsg/record_lines.py) is written as it is; a plain mapping is first read through
-        its line class, so nothing that is not a line of the format reaches the record (LineError)."""
-        if self._file is None:
-            raise RecordError(f"the record `{self.path}` is closed")
+        its line class, so nothing that is not a line of the format reaches the record (LineError).
+        A summary line is fsynced, then signed when the writer has a signer."""
         typed = line if isinstance(line, Line) else parse_line(dict(line))
+        data = self._append(typed)
+        if isinstance(typed, SummaryLine):
+            self._sync()
+            if self.signer is not None:
+                self.sign()
+        return data
+
+    def sign(self) -> None:
+        """Append the signature line over everything written so far (once), and fsync it."""
+        if self.signer is None or self.signed or self._fd is None or self._broken is not None:
+            return
+        self._append(self.signer.signature_line(self._prev, self.lines, self.size))
+        self.signed = True
+        self._sync()
+
+    def _append(self, typed: Line) -> bytes:
+        if self._fd is None:
+            raise RecordError(f"the record `{self.path}` is closed")
+        if self._broken is not None:
+            raise RecordError(self._broken)
         entry = typed.to_json()
         entry["prev"] = self._prev
         data = json.dumps(entry, separators=(",", ":"), allow_nan=False).encode()
+        buffer = memoryview(data + b"\n")
         try:
-            self._file.write(data + b"\n")
-            self._file.flush()
+            while buffer:
+                buffer = buffer[os.write(self._fd, buffer):]
         except OSError as exc:
-            if exc.errno == errno.ENOSPC:
-                raise RecordError(
-                    f"disk full: the record `{self.path}` holds {self.lines} lines and stops there"
-                ) from None
-            raise RecordError(f"cannot append to `{self.path}`: {exc.strerror or exc}") from None
+            self._broken = self._failure(exc)
+            self._undo_partial_line()
+            raise RecordError(self._broken) from None
         self._prev = line_hash(data)
         self.lines += 1
+        self.size += len(data) + 1
         return data
+
+    def _failure(self, exc: OSError) -> str:
+        if exc.errno == errno.ENOSPC:
+            return f"disk full: the record `{self.path}` holds {self.lines} lines and stops there"
+        return f"cannot append to `{self.path}`: {exc.strerror or exc}; the record holds {self.lines} lines"
+
+    def _undo_partial_line(self) -> None:
+        """Cut a half-written line off again (ftruncate frees blocks even on a full disk); if the file
+        system refuses, the partial line stays the record's last, and `vdsg audit` says so."""
+        try:
+            os.ftruncate(self._fd, self.size)
+        except OSError:
+            pass
+
+    def _sync(self) -> None:
+        try:
+            os.fsync(self._fd)
+        except OSError as exc:
+            # The lines are written; whether they reached the disk is what fsync could not say.
+            raise RecordError(f"cannot flush the record `{self.path}` to disk: {exc.strerror or exc}") from None
 
     @property
     def head(self) -> str:
@@ -106,12 +158,18 @@ class RecordWriter:
         return self._prev
 
     def close(self) -> None:
-        if self._file is not None:
+        if self._fd is not None:
             try:
-                self._file.close()
-            except OSError:
+                if self.lines:
+                    self.sign()
+            except RecordError:
                 pass
-            self._file = None
+            finally:
+                try:
+                    os.close(self._fd)
+                except OSError:
+                    pass
+                self._fd = None
 
     def __enter__(self) -> "RecordWriter":
         return self
@@ -120,18 +178,36 @@ class RecordWriter:
         self.close()
 
 
-def read_lines(path: Path) -> list[bytes]:
-    """The raw lines of a record (without their newlines); RecordError when it cannot be read."""
+@dataclass(frozen=True)
+class RecordBytes:
+    """A record as read from disk: its whole lines, and a torn last line when the file does not end
+    with a newline (a full disk, or a kill mid-write)."""
+
+    lines: list[bytes]
+    torn: bytes | None = None
+
+
+def read_record(path: Path) -> RecordBytes:
+    """The record's whole lines (without their newlines) and its torn tail, if any; RecordError when
+    it cannot be read."""
     try:
         data = Path(path).read_bytes()
+    except IsADirectoryError:
+        raise RecordError(f"`{path}` is a folder, not a record") from None
     except OSError as exc:
         raise RecordError(f"cannot read `{path}`: {exc.strerror or exc}") from None
     if not data:
         raise RecordError(f"`{path}` is empty")
     lines = data.split(b"\n")
-    if lines[-1] == b"":
-        lines.pop()
-    return lines
+    tail = lines.pop()  # b"" when the file ends with a newline, as every whole record does
+    return RecordBytes(lines, tail or None)
+
+
+def read_lines(path: Path) -> list[bytes]:
+    """The raw lines of a record (without their newlines), a torn last line included; RecordError
+    when it cannot be read."""
+    record = read_record(path)
+    return record.lines + ([record.torn] if record.torn is not None else [])
 
 
 def fsync_quietly(path: Path) -> None:

@@ -336,7 +336,8 @@ ATOMS = Codec({"type": "object",
               _read_atoms, lambda atoms: atoms.to_json())
 
 # A score as written: a number, or null where the score is not finite (its value in scores_nonfinite).
-SCORE_SLOTS = Codec({"type": "array", "items": {"type": ["number", "null"]}},
+SCORE_SLOTS = Codec({"type": "array", "items": {"type": ["number", "null"]},
+                     "minItems": len(GOALS), "maxItems": len(GOALS)},
                     lambda value: value, lambda value: value)
 NONFINITE_SCHEMA = {
     "type": "array",
@@ -510,6 +511,8 @@ class DecisionLine(Line):
     @classmethod
     def from_json(cls, data: Any) -> "DecisionLine":
         line = super().from_json(data)
+        if isinstance(data["scores"], list) and len(data["scores"]) != len(GOALS):
+            raise LineError("scores", f"holds {len(data['scores'])} scores; there is one per goal ({len(GOALS)})")
         scores = scores_from_json(data["scores"], data.get("scores_nonfinite"))
         object.__setattr__(line, "scores", scores)
         return line
@@ -545,16 +548,23 @@ class DecisionLine(Line):
         return [o.order() for o in self.orders]
 
 
+INTAKE_SOURCES = ("header", "operator")  # one of the header's orders; a phrase submitted while the run went on
+
+
 @line_type("intake")
 @dataclass(frozen=True)
 class IntakeLine(Line):
-    """One phrase the operator typed, taken at a decision boundary: accepted, refused or cancelled."""
+    """One verdict on a phrase, taken at a decision boundary: accepted, refused or cancelled.
+
+    A phrase can have several verdicts (orders given, given again, cancelled): one line each, in a row."""
 
     n: int = json_field(INTEGER, doc="the number of the decision the phrase was applied before")
     verdict: str = json_field(one_of(("accepted", "refused", "cancelled")), doc="what intake made of the phrase")
     text: str = json_field(STRING, doc="the phrase as typed")
     detail: str = json_field(STRING, doc="the answer given to the operator")
     orders: tuple[OrderEntry, ...] = json_field(array(entry(OrderEntry)), doc="the orders the phrase added or withdrew")
+    source: str = json_field(one_of(INTAKE_SOURCES), doc="`header`: one of the header's orders, taken before the "
+                             "first decision; `operator`: a phrase submitted while the run went on")
 
 
 @line_type("note")
@@ -584,6 +594,35 @@ class SummaryLine(Line):
     error: str | None = json_field(nullable(STRING), doc="why the run stopped early, if it did")
     death: dict | None = json_field(OBJECT, optional=True, doc="why the pilot died, when it did")
     record: str | None = json_field(STRING, optional=True, doc="the record's own path")
+
+
+SIGNATURE_ALGORITHM = "ed25519"
+HEX_SIGNATURE = Codec({"type": "string", "pattern": "^[0-9a-f]{128}$"},
+                      _expect(lambda v: isinstance(v, str) and len(v) == 128 and all(c in "0123456789abcdef" for c in v),
+                              "an Ed25519 signature in hex (128 digits)"))
+COUNT = Codec({"type": "integer", "minimum": 0},
+              _expect(lambda v: _is_int(v) and v >= 0, "a count (an integer, 0 or more)"))
+
+
+@line_type("signature")
+@dataclass(frozen=True)
+class SignatureLine(Line):
+    """The last line of a signed record: an Ed25519 signature over the record's head and its length.
+
+    The signed statement is `signed_statement(head, lines, bytes)`; a record is signed once, at its end
+    (vdsg/signing.py), so no line follows this one."""
+
+    algorithm: str = json_field(one_of((SIGNATURE_ALGORITHM,)), doc="the signature scheme, `ed25519`")
+    key_id: str = json_field(SHA256, doc="SHA-256 (hex) of the raw 32-byte public key that verifies the signature")
+    head: str = json_field(SHA256, doc="SHA-256 (hex) of the line before this one: the head of what is signed")
+    lines: int = json_field(COUNT, doc="how many lines come before this one")
+    bytes: int = json_field(COUNT, doc="how many bytes come before this one (newlines included)")
+    signature: str = json_field(HEX_SIGNATURE, doc="the Ed25519 signature (hex) of the signed statement")
+
+
+def signed_statement(head: str, lines: int, size: int) -> bytes:
+    """The exact bytes a record's signature signs: the format, the head, the line count and byte length."""
+    return f"{FORMAT} signature\nhead {head}\nlines {lines}\nbytes {size}\n".encode("ascii")
 
 
 def record_schema() -> dict:

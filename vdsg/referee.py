@@ -96,29 +96,30 @@ class Referee:
         self.hooks = hooks or Hooks()
         self.timer = timer
         self.ledger = DamageLedger(engine.units)
-        self._inbox: "queue.Queue[Heard]" = queue.Queue()
+        self._inbox: "queue.Queue[tuple[Heard, str]]" = queue.Queue()  # (phrase, its intake line's `source`)
         self._last_goal: str | None = None
         self._triggers = 0
         self._decisions = 0
 
     # --- orders --------------------------------------------------------------------------------
 
-    def submit(self, text: str) -> Heard:
+    def submit(self, text: str, *, source: str = "operator") -> Heard:
         """Thread-safe: parse now (an unparseable phrase is answered at once), apply at the next decision.
 
         Every phrase is queued, refused ones too, so the record keeps each one at the decision
-        boundary where it was taken.
+        boundary where it was taken. `source` is the intake line's: `header` for the orders the
+        header lists (run() submits those), `operator` for a phrase submitted while the run goes on.
         """
         heard = hear(text)
         if heard.refusal is not None:
             self.console.intake(None, "refused", heard.text, str(heard.refusal))
-        self._inbox.put(heard)
+        self._inbox.put((heard, source))
         return heard
 
     def _apply_inbox(self, n: int, time_s: float) -> None:
         while True:
             try:
-                heard = self._inbox.get_nowait()
+                heard, source = self._inbox.get_nowait()
             except queue.Empty:
                 return
             result = self.orders.take(heard)
@@ -131,7 +132,7 @@ class Referee:
                         self.console.forget_receipt(order.text)
                 self._write(IntakeLine(
                     n=n, verdict=verdict, text=result.text, detail=detail,
-                    orders=tuple(OrderEntry.of(o.order, o.id, o.text) for o in concerned),
+                    orders=tuple(OrderEntry.of(o.order, o.id, o.text) for o in concerned), source=source,
                 ))
 
     # --- the loop ------------------------------------------------------------------------------
@@ -141,7 +142,7 @@ class Referee:
         units = self.engine.units
         self._write_header(seed, initial_orders)
         for text in initial_orders:
-            self.submit(text)
+            self.submit(text, source="header")
         outcome, error, obs = None, None, None
         try:
             obs = self.engine.reset(seed)

@@ -103,12 +103,13 @@ def build_actor(cfg: RunConfig, engine: Engine):
 
 
 def build_run(cfg: RunConfig, *, record_path: Path | None = None, console: Console | None = None,
-              actor: Any = None, timer: StageTimer | None = None) -> Run:
+              actor: Any = None, timer: StageTimer | None = None, signer: Any = None) -> Run:
     """Everything for one episode. The engine is closed again if anything after it fails.
 
     `actor`: any object with the Actor protocol (vdsg/actors/base.py); default: cfg.actor's.
     `console`: default a quiet one. `timer`: a StageTimer the referee reports each stage's end to
-    (benchmarks); none by default, and then the referee times nothing.
+    (benchmarks); none by default, and then the referee times nothing. `signer`: a
+    vdsg.signing.Signer that signs the record's end (`--sign`); none by default.
     """
     console = console if console is not None else Console("quiet")
     engine = build_engine(cfg)
@@ -125,7 +126,7 @@ def build_run(cfg: RunConfig, *, record_path: Path | None = None, console: Conso
             from vdsg.wolf.lane import wolf_lane
 
             lane = wolf_lane(cfg, engine)
-        record = RecordWriter(record_path) if record_path is not None else None
+        record = RecordWriter(record_path, signer=signer) if record_path is not None else None
     except BaseException:
         engine.close()
         raise

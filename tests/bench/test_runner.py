@@ -102,7 +102,7 @@ def test_a_record_whose_last_line_changed_after_the_run_fails_the_bench_audit(tm
     path = Path(row.record)
     raw = path.read_bytes().split(b"\n")[:-1]
     last = json.loads(raw[-1])
-    last["outcome"] = "exit reached" if last["outcome"] != "exit reached" else "died"
+    last["kills_map"] = (last["kills_map"] or 0) + 1  # the engine's count: no decision shows it, only the head
     raw[-1] = json.dumps(last, separators=(",", ":")).encode()
     path.write_bytes(b"\n".join(raw) + b"\n")
     again = audit_row(replace(row, audit_passed=None, audit=None), row.record)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import errno
 import json
+import os
 
 import pytest
 
@@ -92,13 +93,23 @@ def test_a_full_disk_is_a_clear_error_and_keeps_what_was_written(tmp_path, monke
     writer.write(header_line())
     writer.write(NoteLine("one"))
 
-    def full(*_):
+    real_write = os.write
+    calls = []
+
+    def full(fd, data):  # the first write lands half of the line, the next finds the disk full
+        calls.append(len(data))
+        if len(calls) == 1:
+            return real_write(fd, bytes(data[: len(data) // 2]))
         raise OSError(errno.ENOSPC, "No space left on device")
 
-    monkeypatch.setattr(writer._file, "write", full)
+    monkeypatch.setattr("vdsg.record.os.write", full)
     with pytest.raises(RecordError, match="disk full"):
         writer.write(NoteLine("two"))
+    monkeypatch.setattr("vdsg.record.os.write", real_write)
+    with pytest.raises(RecordError, match="disk full"):  # and the writer takes no line after it
+        writer.write(NoteLine("three"))
     writer.close()
+    assert path.read_bytes().endswith(b"\n"), "the half-written line was cut off again"
     assert len(path.read_bytes().splitlines()) == 2
     assert audit(path).passed
 
@@ -121,7 +132,7 @@ def test_the_last_line_is_covered_by_the_head_the_run_reports(tmp_path):
     assert report.passed and report.head == summary["record_head"]
     assert summary["record_head"] in report.sentence()
     last = json.loads(raw[-1])
-    last["decisions"] += 1  # the summary line edited: the chain alone cannot see it
+    last["kills_map"] = 99.0  # the engine's own count, which no decision shows: the chain alone cannot see it
     raw[-1] = json.dumps(last, separators=(",", ":")).encode()
     path.write_bytes(b"\n".join(raw) + b"\n")
     edited = audit(path)

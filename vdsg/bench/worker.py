@@ -26,6 +26,7 @@ from vdsg.console import Console
 from vdsg.engines.base import Outcome
 from vdsg.errors import VdsgError
 from vdsg.session import RunConfig, build_run
+from vdsg.signing import load_signer
 
 STOP_SIGNAL = signal.SIGUSR1
 TERMINATED_EXIT = 128 + signal.SIGTERM  # the exit code of a worker that closed its engine on SIGTERM
@@ -46,6 +47,7 @@ class Episode:
     config: RunConfig
     record_path: str
     map: str | None = None
+    sign_key: str | None = None  # a private key file (`bench --sign`): the record is signed, and its audit checks it
 
     @property
     def key(self) -> str:
@@ -57,7 +59,9 @@ Player = Callable[[Episode], dict]
 
 def play_episode(episode: Episode) -> dict:
     """The default player: build the run as `vdsg play` would and play it; the referee's summary."""
-    built = build_run(episode.config, record_path=Path(episode.record_path), console=Console("quiet", io.StringIO()))
+    signer = load_signer(episode.sign_key) if episode.sign_key else None
+    built = build_run(episode.config, record_path=Path(episode.record_path), console=Console("quiet", io.StringIO()),
+                      signer=signer)
     return built.play()
 
 
@@ -118,15 +122,18 @@ def run_episode(play: Player, episode: Episode) -> Row | None:
                 row = failed_row(episode.seed, one_line(exc), map=episode.map)
     except _Terminated:
         os._exit(TERMINATED_EXIT)  # the engine is closed; the pool that sent SIGTERM reads no result
-    return audit_row(replace(row, wall_s=round(time.perf_counter() - started, 2)), episode.record_path)
+    return audit_row(replace(row, wall_s=round(time.perf_counter() - started, 2)), episode.record_path,
+                     sign_key=episode.sign_key)
 
 
-def audit_row(row: Row, record_path: str) -> Row:
-    """The row with the audit of its record (none when no record was written)."""
+def audit_row(row: Row, record_path: str, sign_key: str | None = None) -> Row:
+    """The row with the audit of its record (none when no record was written); with `sign_key`,
+    the record's signature is checked with that key's public half."""
     if not Path(record_path).exists():
         return replace(row, record=None)
     try:
-        report = audit(record_path)
+        key = load_signer(sign_key).verifier() if sign_key else None
+        report = audit(record_path, key=key)
     except VdsgError as exc:
         return replace(row, record=record_path, audit_passed=False, audit=str(exc))
     if report.passed and row.record_head is not None and report.head != row.record_head:

@@ -1,4 +1,4 @@
-"""`vdsg audit RECORD`: re-verify a recorded run decision by decision against the spec."""
+"""`vdsg audit RECORD`: re-verify a recorded run line by line against the spec and the replayed orders."""
 
 from __future__ import annotations
 
@@ -6,27 +6,45 @@ import argparse
 import json
 import sys
 
-from vdsg.audit import audit
+from vdsg.audit import FAILED, PASSED, TORN, UNREADABLE, audit, audit_exit_code, printable
 
 NAME = "audit"
-HELP = "re-check every decision of a record against the spec; name the first broken line"
+HELP = "re-check every decision of a record against the spec and the replayed orders; name the first broken line"
+EPILOG = f"""exit codes:
+  {PASSED}  every record passed (with --key: its signature verified)
+  {FAILED}  a record failed: a line was changed, is malformed, or contradicts the replay (tampering)
+  {UNREADABLE}  bad input: a record or the key could not be read
+  {TORN}  a record's last line is torn (a full disk or a kill mid-write); the whole lines before it passed"""
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.formatter_class = argparse.RawDescriptionHelpFormatter
+    parser.epilog = EPILOG
     parser.add_argument("records", nargs="+", metavar="RECORD", help="record.jsonl file(s) written by play or bench")
     parser.add_argument("--json", action="store_true", help="one JSON report per record")
+    parser.add_argument("--key", metavar="PUBLIC",
+                        help="the public key (vdsg keygen's .pub): each record must end with a signature it verifies")
 
 
 def run(args: argparse.Namespace) -> int:
-    failed = 0
+    key = None
+    if args.key is not None:
+        from vdsg.signing import load_verifier
+
+        key = load_verifier(args.key)
+    reports = []
     for path in args.records:
-        report = audit(path)
-        failed += not report.passed
+        report = audit(path, key=key)
+        reports.append(report)
         if args.json:
             print(json.dumps(report.to_json()))
         else:
-            print(f"{path}: {report.sentence()}")
+            print(f"{printable(path)}: {report.sentence()}")
+    code = audit_exit_code(reports)
+    failed = sum(r.exit_code == FAILED for r in reports)
+    torn = sum(r.exit_code == TORN for r in reports)
     if failed:
-        print(f"vdsg: {failed} of {len(args.records)} record(s) failed the audit", file=sys.stderr)
-        return 1
-    return 0
+        print(f"vdsg: {failed} of {len(reports)} record(s) failed the audit", file=sys.stderr)
+    if torn:
+        print(f"vdsg: {torn} of {len(reports)} record(s) end in a torn line", file=sys.stderr)
+    return code

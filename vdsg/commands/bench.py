@@ -25,6 +25,7 @@ from vdsg.engines.base import Outcome
 from vdsg.errors import VdsgError
 from vdsg.intake import preflight_orders
 from vdsg.session import RunConfig, build_run
+from vdsg.signing import load_signer
 
 NAME = "bench"
 HELP = "play many seeds (and maps) in parallel; audit every record; a table of outcomes, deaths and a summary"
@@ -47,10 +48,12 @@ def run(args: argparse.Namespace) -> int:
     _check_arguments(args)
     config = config_from(args, seed=args.seed_base)
     preflight_orders(config.orders)
+    if args.sign:
+        load_signer(args.sign)  # a key that cannot be read is one line and exit 2, before any episode
     out_dir = _out_dir(args.out)
     seeds = list(range(args.seed_base, args.seed_base + args.seeds))
     maps = list(dict.fromkeys(args.maps)) if args.maps else None
-    episodes = episodes_for(config, seeds, out_dir, maps)
+    episodes = [replace(e, sign_key=args.sign) for e in episodes_for(config, seeds, out_dir, maps)]
     _refuse_existing(episodes, out_dir)
     for m in maps or [config.map]:
         _preflight(replace(config, map=m))

@@ -15,6 +15,7 @@ from vdsg.errors import RecordError, VdsgError
 from vdsg.intake import preflight_orders
 from vdsg.record import default_path
 from vdsg.session import ACTORS, ENGINES, RunConfig, build_run
+from vdsg.signing import load_signer
 
 NAME = "play"
 HELP = "play one episode with standing orders; speak in sentences; write an auditable record"
@@ -41,6 +42,8 @@ def add_engine_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--order", action="append", default=[], metavar="TEXT", help="a standing order, e.g. 'hold fire' (repeatable)")
     parser.add_argument("--timeout", type=float, default=180.0, metavar="SECONDS", help="game-time limit (default 180)")
     parser.add_argument("--no-eye", action="store_true", help="do not run the eye (the engine's own state still decides)")
+    parser.add_argument("--sign", metavar="KEY", help="sign the record's end with this private key (vdsg keygen); "
+                        "check it with `vdsg audit --key PUBLIC`")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -76,10 +79,11 @@ def config_from(args: argparse.Namespace, seed: int | None = None) -> RunConfig:
 def run(args: argparse.Namespace) -> int:
     console = Console("json" if args.json else "quiet" if args.quiet else "text")
     preflight_orders(args.order)
+    signer = load_signer(args.sign) if args.sign else None
     record_path = Path(args.record) if args.record else default_path()
     if args.rerun:
         check_writable(Path(args.rerun))
-    built = build_run(config_from(args), record_path=record_path, console=console)
+    built = build_run(config_from(args), record_path=record_path, console=console, signer=signer)
     if args.rerun:
         from vdsg.viewer import attach_rerun
 
