@@ -258,9 +258,23 @@ def _validator(type_name: str):
 
         schema = load_schema()
         cls = LINE_TYPES[type_name]
-        one = {"$schema": schema["$schema"], "$ref": f"#/$defs/{cls.__name__}", "$defs": schema["$defs"]}
+        # The line type's definition with its references written out in place (the schema has no
+        # cycles): the same schema, checked without resolving a reference per nested value.
+        one = _inline(schema["$defs"][cls.__name__], schema["$defs"])
         validator = _VALIDATORS[type_name] = jsonschema.Draft202012Validator(one)
     return validator
+
+
+def _inline(node: Any, defs: dict) -> Any:
+    if isinstance(node, dict):
+        ref = node.get("$ref")
+        if isinstance(ref, str) and ref.startswith("#/$defs/"):
+            rest = {k: v for k, v in node.items() if k != "$ref"}
+            return {**_inline(defs[ref[len("#/$defs/"):]], defs), **_inline(rest, defs)}
+        return {k: _inline(v, defs) for k, v in node.items()}
+    if isinstance(node, list):
+        return [_inline(v, defs) for v in node]
+    return node
 
 
 def _typed(number: int, entry: dict) -> Line:
@@ -279,8 +293,9 @@ def _typed(number: int, entry: dict) -> Line:
         raise _Bad(f"malformed {kind} line: {quote(str(exc), 200)}") from None
     except (KeyError, TypeError, ValueError, AttributeError) as exc:
         raise _Bad(f"malformed {kind} line: {quote(str(exc))}") from None
-    errors = sorted(_validator(kind).iter_errors(entry), key=lambda e: (len(e.absolute_path), list(map(str, e.absolute_path))))
-    if errors:
+    validator = _validator(kind)
+    if not validator.is_valid(entry):
+        errors = sorted(validator.iter_errors(entry), key=lambda e: (len(e.absolute_path), list(map(str, e.absolute_path))))
         error = errors[0]
         where = "".join(f"[{p}]" if isinstance(p, int) else f".{p}" for p in error.absolute_path).lstrip(".")
         what = f"`{quote(where)}` " if where else ""
@@ -498,14 +513,31 @@ class _Replay:
             raise _Bad(f"the summary says the pilot died with health {s.health_end:g} at the end")
         if died:
             self._death(s.death, by_source)
+        self._timed_out(s, decisions)
         if last is not None:
             units = header.units
             tps, tpd = units.get("tics_per_second"), units.get("tics_per_decision")
-            if _is_count(tps) and tps > 0 and _is_count(tpd):
+            if _positive(tps) and _is_count(tpd):
                 low, high = last.tic / tps, (last.tic + tpd) / tps
                 if not low - GAME_TIME_SLACK_S <= s.game_time_s <= high + GAME_TIME_SLACK_S:
                     raise _Bad(f"the summary's game time {s.game_time_s:g} s is not within one decision of the last "
                                f"decision's tic {last.tic} ({low:.2f} to {high:.2f} s)")
+
+    def _timed_out(self, s: SummaryLine, decisions: int) -> None:
+        """`timed out` means the decision budget was spent, or game time reached the header's limit."""
+        if s.outcome != Outcome.TIMED_OUT.value:
+            return
+        header = self.header
+        if header.max_decisions is not None and decisions >= header.max_decisions:
+            return
+        limit = (header.config or {}).get("timeout_s")
+        units = header.units
+        tps, tpd = units.get("tics_per_second"), units.get("tics_per_decision")
+        if not (_positive(limit) and _positive(tps) and _is_count(tpd)):
+            return  # no limit in the header to hold the outcome to
+        if s.game_time_s + tpd / tps + GAME_TIME_SLACK_S < limit:
+            raise _Bad(f"the summary says the run timed out at {s.game_time_s:g} s of game time, short of the limit "
+                       f"of {limit:g} s in the header (and {decisions} decisions, within the budget)")
 
     def _death(self, death: dict, by_source: dict) -> None:
         goal = self.last.goal if self.last is not None else None
@@ -533,6 +565,10 @@ class _Replay:
         if problem is not None:
             raise _Bad(f"the signature does not hold: {problem}")
         self.report.signature_checked = True
+
+
+def _positive(v: Any) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) and v > 0
 
 
 def _is_count(v: Any) -> bool:

@@ -476,6 +476,7 @@ class HeaderLine(Line):
     config: dict | None = json_field(OBJECT, optional=True, doc="the run's configuration (RunConfig), when built by build_run")
     navigator: dict | None = json_field(OBJECT, optional=True, doc="the navigator's account of the map, when there is one")
     doors: Any = json_field(ANY, optional=True, doc="the lane's door protocol, when it has one")
+    world: Any = json_field(ANY, optional=True, doc="the fake engine's scripted world, thing by thing, when it is the fake engine")
 
 
 @line_type("decision")
