@@ -5,7 +5,7 @@ and where `vdsg audit` catches it and why — unsigned, and with the record sign
     .venv/bin/python benchmarks/tamper_table.py --doom     # on a short ViZDoom record instead
 
 The base record: `hold fire` on the fake engine's arena (4 s of game time), or on DOOM E1M1 seed 1
-(3 s, no eye). The tamperings are tests/audit/tamper.py's catalogue, the ones the tests assert.
+(3 s, no eye). The tamperings are vdsg/tamper.py's catalogue, the one tests/audit/ asserts.
 """
 
 from __future__ import annotations
@@ -15,21 +15,17 @@ import sys
 import tempfile
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-
-from tests.audit import tamper  # noqa: E402
-from tests.audit.test_tampering import ARENA  # noqa: E402
-from vdsg.audit import audit, printable  # noqa: E402
-from vdsg.session import RunConfig, build_run  # noqa: E402
-from vdsg.signing import generate, load_signer, load_verifier  # noqa: E402
+from vdsg import tamper
+from vdsg.audit import audit, printable
+from vdsg.session import RunConfig, build_run
+from vdsg.signing import generate, load_signer, load_verifier
 
 
 def base_record(folder: Path, doom: bool, signer=None) -> Path:
+    if not doom:
+        return tamper.base_record(folder, signer=signer)
     path = folder / "record.jsonl"
-    if doom:
-        config = RunConfig(engine="doom", orders=("hold fire",), timeout_s=3.0, seed=1, eye=False)
-    else:
-        config = RunConfig(engine="fake", orders=("hold fire",), timeout_s=4.0, world=ARENA)
+    config = RunConfig(engine="doom", orders=("hold fire",), timeout_s=3.0, seed=1, eye=False)
     build_run(config, record_path=path, signer=signer).play()
     return path
 

@@ -4,8 +4,6 @@ by a signature. A property test rewrites a random decision of a real record and 
 
 from __future__ import annotations
 
-import json
-import shutil
 from pathlib import Path
 
 import pytest
@@ -13,26 +11,16 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from vdsg.audit import FAILED, PASSED, audit
-from vdsg.engines.fake import Thing
 from vdsg.session import RunConfig, build_run
 from vdsg.signing import generate, load_signer, load_verifier
 
-from . import tamper
+from vdsg import tamper
 
-ARENA = (
-    Thing(1, "enemy", 100, 0, shoots=1.0),
-    Thing(2, "enemy", -60, -40, appears_tic=30, shoots=1.0),
-    Thing(3, "health", -50, 30),
-    Thing(4, "exit", 150, -150),
-)
+ARENA = tamper.arena()
 
 
 def fake_record(folder: Path, *, signer=None, orders=("hold fire",), timeout_s: float = 4.0) -> Path:
-    path = folder / "record.jsonl"
-    run = build_run(RunConfig(engine="fake", orders=orders, timeout_s=timeout_s, world=ARENA), record_path=path,
-                    signer=signer)
-    run.play()
-    return path
+    return tamper.base_record(folder, signer=signer, orders=orders, timeout_s=timeout_s)
 
 
 @pytest.fixture(scope="module")

@@ -19,7 +19,7 @@ from vdsg.errors import RecordError
 from vdsg.session import RunConfig, build_run
 from vdsg.signing import KeyFileError, generate, load_signer, load_verifier
 
-from . import tamper
+from vdsg import tamper
 from .test_tampering import ARENA, fake_record
 
 SMALL_DISK = 64 * 1024

@@ -2,9 +2,10 @@
 
 `load(path)` gives the record's lines as JSON objects; `save(path, lines)` writes them back with every
 `prev` recomputed, so the chain holds whatever was changed (a signature line, which needs the private
-key, is kept as it was). `TAMPERINGS` is the catalogue the tests and benchmarks/tamper_table.py run:
-each rewrites a record of `hold fire` on the fake engine and names the line where the audit must
-catch it and the words of the cause.
+key, is kept as it was). `TAMPERINGS` is the catalogue tests/audit/ and benchmarks/tamper_table.py
+run: each rewrites a record of `hold fire` (`base_record`: the fake engine's arena) and names the line
+where the audit must catch it and the words of its cause. It lives in the package, not in tests/, so
+the benchmark that prints the table runs exactly the catalogue the tests assert.
 """
 
 from __future__ import annotations
@@ -14,9 +15,32 @@ import hashlib
 import json
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable
+from typing import Any, Callable
 
 GENESIS = hashlib.sha256(b"").hexdigest()
+
+
+def arena() -> tuple:
+    """The fake engine's arena the base record is played in: two shooting enemies, health, an exit."""
+    from vdsg.engines.fake import Thing
+
+    return (
+        Thing(1, "enemy", 100, 0, shoots=1.0),
+        Thing(2, "enemy", -60, -40, appears_tic=30, shoots=1.0),
+        Thing(3, "health", -50, 30),
+        Thing(4, "exit", 150, -150),
+    )
+
+
+def base_record(folder: Path, *, signer: Any = None, orders=("hold fire",), timeout_s: float = 4.0) -> Path:
+    """A record of `hold fire` in the arena (40 decisions at 4 s), signed when `signer` is given."""
+    from vdsg.session import RunConfig, build_run
+
+    path = Path(folder) / "record.jsonl"
+    run = build_run(RunConfig(engine="fake", orders=tuple(orders), timeout_s=timeout_s, world=arena()),
+                    record_path=path, signer=signer)
+    run.play()
+    return path
 
 
 def load(path: Path) -> list[dict]:
