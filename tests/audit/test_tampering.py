@@ -4,6 +4,7 @@ by a signature. A property test rewrites a random decision of a real record and 
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import pytest
@@ -11,6 +12,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from vdsg.audit import FAILED, PASSED, audit
+from vdsg.engines.fake import Thing
 from vdsg.session import RunConfig, build_run
 from vdsg.signing import generate, load_signer, load_verifier
 
@@ -210,3 +212,25 @@ def test_dropping_hold_fire_from_a_vizdoom_record_is_caught(doom_record, tmp_pat
     report = audit(path)
     first = tamper.decisions(lines)[0] + 1
     assert report.first_bad_line == first and "orders recorded as []" in report.problem
+
+
+def test_a_death_audits_and_its_summary_cannot_be_rewritten(tmp_path):
+    """A run that dies: the audit re-derives the death's goal and last hit; calling it `timed out`
+    (or moving the blame to another goal) is caught at the summary."""
+    world = (Thing(1, "enemy", 60, 0, shoots=9.0), Thing(2, "enemy", 40, 30, shoots=9.0), Thing(4, "exit", 900, -900))
+    path = tmp_path / "died.jsonl"
+    summary = build_run(RunConfig(engine="fake", orders=("hold fire",), timeout_s=30.0, world=world),
+                        record_path=path).play()
+    assert summary["outcome"] == "died" and audit(path).passed
+    lines = tamper.load(path)
+    s = tamper.index_of(lines, "summary")
+    for rewrite, cause in ((lambda e: e.update(outcome="timed out"), "gives a `death`"),
+                           (lambda e: e.update(outcome="timed out", death=None) or e.pop("death"), "short of the limit"),
+                           (lambda e: e["death"].update(goal_at_death="HEAL"), "the last decision executed"),
+                           (lambda e: e["death"].update(last_hit=None), "last damage entry")):
+        changed = [dict(e) for e in lines]
+        changed[s] = json.loads(json.dumps(lines[s]))
+        rewrite(changed[s])
+        tamper.save(tmp_path / "t.jsonl", changed)
+        report = audit(tmp_path / "t.jsonl")
+        assert report.first_bad_line == s + 1 and cause in report.problem, report.sentence()
