@@ -66,6 +66,7 @@ _EXPORTS: dict[str, str] = {
     "IntakeLine": "vdsg.record_lines",
     "NoteLine": "vdsg.record_lines",
     "SummaryLine": "vdsg.record_lines",
+    "SignatureLine": "vdsg.record_lines",
     "LineError": "vdsg.record_lines",
     "parse_line": "vdsg.record_lines",
     # the evidence memory (an actor that learns, bounded by the same contract)
@@ -124,7 +125,9 @@ if TYPE_CHECKING:  # for type checkers and editors: the same names, imported eag
     from vdsg.facts import Facts
     from vdsg.actors.memory import EvidenceMemory, MemoryActor
     from vdsg.record import RecordWriter, default_path
-    from vdsg.record_lines import DecisionLine, HeaderLine, IntakeLine, LineError, NoteLine, SummaryLine, parse_line
+    from vdsg.record_lines import (
+        DecisionLine, HeaderLine, IntakeLine, LineError, NoteLine, SignatureLine, SummaryLine, parse_line,
+    )
     from vdsg.referee import Hooks, Referee, StageTimer
     from vdsg.session import Run, RunConfig, build_engine, build_run
     from vdsg.spec import GOALS, Button, Goal, Order, Weapon

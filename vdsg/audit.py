@@ -315,6 +315,12 @@ def _check_format(entry: dict[str, Any]) -> None:
 # --- replay ----------------------------------------------------------------------------------------
 
 
+def _standing_orders_for(header: HeaderLine) -> StandingOrders:
+    """A fresh set of standing orders, made as the run made its own (vdsg/session.py build_run), so
+    every phrase replays to the verdict the run gave it."""
+    return StandingOrders()
+
+
 def _order_entries(standing) -> tuple[OrderEntry, ...]:
     return tuple(OrderEntry.of(s.order, s.id, s.text) for s in standing)
 
@@ -393,6 +399,7 @@ class _Replay:
                        f"`{quote(header.version, 40)}`, or the spec was edited)")
         self.header = header
         self.pending_header = list(header.orders)
+        self.standing = _standing_orders_for(header)
 
     # orders ----------------------------------------------------------------------------------------
 
