@@ -24,6 +24,8 @@ COMMAND_MODULES: tuple[str, ...] = (
     "audit",
     "bench",
     "calibrate",
+    "view",
+    "report",
 )
 
 

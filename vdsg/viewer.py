@@ -17,13 +17,17 @@ What is logged, on two timelines (`decision`, the decision number; `game_time`, 
                       text log entries: the goal and reason every decision, receipt changes, hits
   vitals/*, damage/*  scalar plots: health, armour, damage dealt and taken
 
-Rerun's 2-D views put y downwards; map points are logged as (x, -y) so north is up. The file has
-no footer (see RerunLog), so Rerun prints one WARN line saying so when the file is opened; that is
-expected.
+Rerun's 2-D views put y downwards; map points are logged as (x, -y) so north is up. The file ends
+with Rerun's footer (a manifest of its chunks), written when the recording is closed, so
+`rerun rrd verify FILE` passes and the viewer can seek in it. Rerun's own log lines (its Rust
+logger) are switched off before the SDK is first imported (`RUST_LOG=off`, unless RUST_LOG is
+already set), so nothing of Rerun's prints into the console during play; whether the file was
+finalised is checked instead (`check_for_rrd_footer`) and said in one line if it was not.
 """
 
 from __future__ import annotations
 
+import os
 import sys
 import uuid
 from pathlib import Path
@@ -49,13 +53,24 @@ ENEMY = (235, 60, 50)
 PICKUP = (70, 210, 90)
 
 
+def import_rerun():
+    """The rerun module, with its Rust logger silenced unless the user set RUST_LOG themselves.
+
+    The SDK reads RUST_LOG once, when its native module is first imported; set later, it is ignored.
+    """
+    os.environ.setdefault("RUST_LOG", "off")
+    import rerun
+
+    return rerun
+
+
 class RerunLog:
     """One .rrd file for one run. Call `on_decision` per decision (it is a Referee hook), then `close`."""
 
     def __init__(self, path: Path, units: Units, *, walls: Sequence[Segment] = (), route=None,
                  recording_id: str | None = None) -> None:
         """`walls`: (v1, v2, blocks) per map line; `route`: an object whose `last_plan.path` is the route ahead."""
-        import rerun as rr
+        rr = import_rerun()
 
         self._rr = rr
         self.path = Path(path)
@@ -71,9 +86,9 @@ class RerunLog:
         self._rec = rr.RecordingStream(APP_ID, recording_id=recording_id or str(uuid.uuid4()))
         try:
             self.path.parent.mkdir(parents=True, exist_ok=True)
-            # No footer: a footer means keeping every chunk's metadata in memory until the end.
-            # The file is still a valid .rrd; `rerun rrd optimize` can add one afterwards.
-            self._rec.save(self.path, default_blueprint=_blueprint(), write_footer=False)
+            # With the footer (the SDK's default): it keeps a few hundred bytes of metadata per chunk
+            # in memory until the end, and the batcher packs many decisions into one chunk.
+            self._rec.save(self.path, default_blueprint=_blueprint(), write_footer=True)
         except OSError as exc:
             raise RecordError(f"cannot write a Rerun recording at `{self.path}`: {exc.strerror or exc}") from None
         except RuntimeError as exc:  # the SDK's own file sink reports failures this way
@@ -103,12 +118,24 @@ class RerunLog:
         try:
             if summary is not None and self.failed is None:
                 text = (f"{summary.get('outcome')} after {summary.get('decisions')} decisions; damage dealt "
-                        f"{summary.get('damage_dealt', 0):.0f}, taken {summary.get('damage_taken', 0):.0f}")
+                        f"{_points(summary.get('damage_dealt'))}, taken {_points(summary.get('damage_taken'))}")
                 rec.log("log/summary", rr.TextLog(text, level=rr.TextLogLevel.INFO))
             rec.flush()
-            rec.disconnect()
+            rec.disconnect()  # closes the file sink, which writes the footer
         except Exception as exc:  # closing the viewer must not replace the run's own result
             self._stop("while closing", exc)
+            return
+        if self.failed is None and not self.finalised():
+            self._stop("while closing", RuntimeError("the file has no Rerun footer (it was not finished)"))
+
+    def finalised(self) -> bool:
+        """The file on disk ends with Rerun's footer (the SDK's own check)."""
+        from rerun_bindings import check_for_rrd_footer
+
+        try:
+            return bool(check_for_rrd_footer(str(self.path)))
+        except Exception:
+            return False
 
     def _stop(self, where: str, exc: Exception) -> None:
         """Give up on the recording, saying so once on stderr; the run goes on."""
@@ -242,6 +269,11 @@ def decision_page(line: Mapping[str, Any]) -> str:
         f"buttons: {' '.join(line['buttons']['pressed']) or 'none'} → after the mask: "
         f"{' '.join(line['masked']['pressed']) or 'none'}\n"
     )
+
+
+def _points(value: Any) -> str:
+    """A counter for the summary line: whole points, or `not counted` where the engine never said."""
+    return "not counted" if value is None else f"{value:.0f}"
 
 
 def _flip(x: float, y: float) -> tuple[float, float]:

@@ -1,0 +1,328 @@
+"""One page of pictures, drawn with matplotlib: a run from its record, or a bench from its folder.
+
+A run (`vdsg report RECORD.jsonl`): the map with the route walked, coloured by the goal executed
+there, and where damage was taken and from whom; the goal timeline; the receipts timeline (when each
+order was in force, refused or cancelled, and when the operator spoke); health, armour and ammunition.
+A bench (`vdsg report BENCH_DIR`): per-episode outcomes and game times, the causes of death, and a
+row per map when several maps were played. Everything comes from the files; no engine is run.
+
+matplotlib draws with its Agg backend (no display); it is selected before pyplot is imported.
+"""
+
+from __future__ import annotations
+
+import json
+from collections import Counter
+from pathlib import Path
+from typing import Any, Sequence
+
+from vdsg.errors import RecordError, VdsgError
+from vdsg.spec import GOALS
+from vdsg.viewer_record import RecordedRun, read_record
+
+PAGE_INCHES = (16.0, 10.0)
+DPI = 100  # so a page is 1600 x 1000 pixels
+GOAL_ORDER = tuple(g.name for g in GOALS)
+GOAL_COLOURS = dict(zip(GOAL_ORDER, ("#2ca02c", "#9467bd", "#8c564b", "#d62728", "#ff7f0e", "#17becf", "#1f77b4")))
+STATUS_COLOURS = {"in force": "#2ca02c", "refused": "#ff7f0e", "cancelled": "#7f7f7f"}
+OUTCOME_COLOURS = {"exit reached": "#2ca02c", "died": "#d62728", "timed out": "#ff7f0e",
+                   "interrupted": "#7f7f7f", "engine failed": "#000000"}
+
+
+def _pyplot():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def _save(fig, out: Path) -> Path:
+    try:
+        out.parent.mkdir(parents=True, exist_ok=True)
+        fig.savefig(out, dpi=DPI)
+    except OSError as exc:
+        raise RecordError(f"cannot write `{out}`: {exc.strerror or exc}") from None
+    finally:
+        _pyplot().close(fig)
+    return out
+
+
+# --- one run -----------------------------------------------------------------------------------------
+
+
+def run_page(run: RecordedRun, out: Path) -> Path:
+    """Draw one run's page into `out` (a PNG of PAGE_INCHES at DPI)."""
+    plt = _pyplot()
+    fig = plt.figure(figsize=PAGE_INCHES, layout="constrained")
+    grid = fig.add_gridspec(4, 2, width_ratios=(1.05, 1.0), height_ratios=(1.0, 1.0, 1.0, 1.0))
+    ax_map = fig.add_subplot(grid[:, 0])
+    ax_goal = fig.add_subplot(grid[0, 1])
+    ax_orders = fig.add_subplot(grid[1, 1], sharex=ax_goal)
+    ax_vitals = fig.add_subplot(grid[2, 1], sharex=ax_goal)
+    ax_ammo = fig.add_subplot(grid[3, 1], sharex=ax_goal)
+    s = run.summary
+    ending = (f"{s.outcome} after {s.decisions} decisions, {s.game_time_s:.1f} s of game time" if s is not None
+              else f"no summary (the run did not finish writing): {len(run.decisions)} decisions")
+    fig.suptitle(f"{run.engine} · seed {run.header.seed} · actor {run.header.actor} — {ending}\n{run.path}",
+                 fontsize=13)
+    times = [run.game_time(d.tic) for d in run.decisions]
+    _draw_map(ax_map, run)
+    _draw_goals(ax_goal, run, times)
+    _draw_receipts(ax_orders, run, times)
+    _draw_vitals(ax_vitals, run, times)
+    _draw_ammo(ax_ammo, run, times)
+    ax_ammo.set_xlabel("game time (s)")
+    for ax in (ax_goal, ax_orders, ax_vitals):
+        ax.tick_params(labelbottom=False)
+    return _save(fig, out)
+
+
+def _spans(values: Sequence[Any], times: Sequence[float], step: float) -> list[tuple[Any, float, float]]:
+    """Runs of equal values as (value, start, width) in game time; each decision lasts `step` seconds."""
+    out: list[list] = []
+    for value, t in zip(values, times):
+        if out and out[-1][0] == value:
+            out[-1][2] = t + step - out[-1][1]
+        else:
+            out.append([value, t, step])
+    return [tuple(x) for x in out]
+
+
+def _draw_map(ax, run: RecordedRun) -> None:
+    units = run.units
+    unit = units.length_unit
+    lines = run.decisions
+    ax.set_title("the route walked, coloured by the goal executed; hits taken")
+    ax.set_xlabel(f"x, east ({unit})")
+    ax.set_ylabel(f"y, north ({unit})")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.grid(True, alpha=0.3)
+    if not lines:
+        ax.text(0.5, 0.5, "no decisions in this record", ha="center", va="center", transform=ax.transAxes)
+        return
+    from matplotlib.collections import LineCollection
+
+    xs = [d.pose.x for d in lines]
+    ys = [d.pose.y for d in lines]
+    segments = [((xs[i], ys[i]), (xs[i + 1], ys[i + 1])) for i in range(len(lines) - 1)]
+    colours = [GOAL_COLOURS.get(lines[i].goal, "#333333") for i in range(len(lines) - 1)]
+    ax.add_collection(LineCollection(segments, colors=colours, linewidths=2.5))
+    ax.plot(xs, ys, linestyle="none")  # for the limits
+    ax.plot(xs[0], ys[0], marker="o", markersize=11, color="black", linestyle="none", label="start")
+    ax.plot(xs[-1], ys[-1], marker="s", markersize=11, color="black", markerfacecolor="white", linestyle="none",
+            label="end")
+    used = [g for g in GOAL_ORDER if any(d.goal == g for d in lines[:-1])]
+    for g in used:
+        ax.plot([], [], color=GOAL_COLOURS[g], linewidth=3, label=g)
+    hits = [d for d in lines if d.damage]
+    sources = sorted({str(d.damage.get("source", "unattributed")) for d in hits})
+    markers = "XPD*^v<>"
+    for k, source in enumerate(sources):
+        mine = [d for d in hits if str(d.damage.get("source", "unattributed")) == source]
+        amount = sum(float(d.damage.get("amount", 0) or 0) for d in mine)
+        ax.scatter([d.pose.x for d in mine], [d.pose.y for d in mine], s=[40 + 6 * float(d.damage.get("amount", 0) or 0)
+                                                                          for d in mine],
+                   marker=markers[k % len(markers)], color="#d62728", edgecolors="black", linewidths=0.6, zorder=5,
+                   label=f"hit by {source} ({len(mine)}×, {amount:.0f} points)")
+    ax.legend(loc="best", fontsize=9, framealpha=0.85)
+
+
+def _draw_goals(ax, run: RecordedRun, times: Sequence[float]) -> None:
+    step = run.units.seconds_per_decision
+    ax.set_title("goal executed at each decision")
+    rows = {g: i for i, g in enumerate(GOAL_ORDER)}
+    for goal, start, width in _spans([d.goal for d in run.decisions], times, step):
+        ax.broken_barh([(start, width)], (rows[goal] - 0.4, 0.8), color=GOAL_COLOURS[goal])
+    ax.set_yticks(range(len(GOAL_ORDER)), GOAL_ORDER)
+    ax.set_ylim(len(GOAL_ORDER) - 0.5, -0.5)
+    ax.grid(True, axis="x", alpha=0.3)
+    _limits(ax, times, step)
+
+
+def _draw_receipts(ax, run: RecordedRun, times: Sequence[float]) -> None:
+    step = run.units.seconds_per_decision
+    ax.set_title("orders: when each was in force, refused or cancelled; what the operator said")
+    orders: list[str] = []
+    for d in run.decisions:
+        for r in d.receipts:
+            if r.order not in orders:
+                orders.append(r.order)
+    for row, order in enumerate(orders):
+        states = []
+        for d in run.decisions:
+            status = next((r.status for r in d.receipts if r.order == order), None)
+            states.append(status)
+        for status, start, width in _spans(states, times, step):
+            if status is not None:
+                ax.broken_barh([(start, width)], (row - 0.35, 0.7), color=STATUS_COLOURS.get(status, "#333333"))
+    at = {d.n: t for d, t in zip(run.decisions, times)}
+    spoken = [(at.get(k.n, times[-1] if times else 0.0), k) for k in run.intakes]
+    top = len(orders)
+    for t, k in spoken:
+        ax.plot(t, top, marker="v", markersize=9, color={"accepted": "#2ca02c", "refused": "#ff7f0e"}.get(k.verdict, "#7f7f7f"),
+                linestyle="none")
+    labels = [_short(o) for o in orders] + (["operator spoke"] if spoken else [])
+    ax.set_yticks(range(len(labels)), labels)
+    ax.set_ylim(max(len(labels), 1) - 0.5, -0.5)
+    for status, colour in STATUS_COLOURS.items():
+        ax.broken_barh([], (0, 0), color=colour, label=status)
+    if not orders and not spoken:
+        ax.text(0.5, 0.5, "no orders were given", ha="center", va="center", transform=ax.transAxes)
+    else:
+        ax.legend(loc="upper right", fontsize=8, ncol=3)
+    ax.grid(True, axis="x", alpha=0.3)
+    _limits(ax, times, step)
+
+
+def _draw_vitals(ax, run: RecordedRun, times: Sequence[float]) -> None:
+    ax.set_title("health and armour")
+    ax.plot(times, [d.vitals.health for d in run.decisions], color="#d62728", label="health")
+    armour = [d.vitals.armour for d in run.decisions]
+    if any(a is not None for a in armour):
+        ax.plot(times, [float("nan") if a is None else a for a in armour], color="#1f77b4", label="armour")
+    hits = [(t, float(d.damage.get("amount", 0) or 0)) for d, t in zip(run.decisions, times) if d.damage]
+    if hits:
+        ax.vlines([t for t, _ in hits], 0, [a for _, a in hits], color="#000000", linewidth=1.5, label="hit (points)")
+    ax.set_ylabel("points")
+    ax.set_ylim(bottom=0)
+    ax.legend(loc="lower left", fontsize=9)
+    ax.grid(True, alpha=0.3)
+
+
+def _draw_ammo(ax, run: RecordedRun, times: Sequence[float]) -> None:
+    ax.set_title("ammunition by weapon")
+    weapons: list[str] = []
+    for d in run.decisions:
+        for w, a in (d.facts.get("ammo") or {}).items():
+            if isinstance(a, (int, float)) and not isinstance(a, bool) and w not in weapons:
+                weapons.append(w)
+    for w in weapons:
+        values = []
+        for d in run.decisions:
+            a = (d.facts.get("ammo") or {}).get(w)
+            values.append(float(a) if isinstance(a, (int, float)) and not isinstance(a, bool) else float("nan"))
+        ax.plot(times, values, label=w, drawstyle="steps-post")
+    ax.set_ylabel("rounds")
+    ax.set_ylim(bottom=0)
+    if weapons:
+        ax.legend(loc="best", fontsize=9, ncol=min(4, len(weapons)))
+    else:
+        ax.text(0.5, 0.5, "the record counts no ammunition", ha="center", va="center", transform=ax.transAxes)
+    ax.grid(True, alpha=0.3)
+
+
+def _limits(ax, times: Sequence[float], step: float) -> None:
+    if times:
+        ax.set_xlim(0, times[-1] + step)
+
+
+def _short(text: str, width: int = 34) -> str:
+    return text if len(text) <= width else text[: width - 1] + "…"
+
+
+# --- a bench -----------------------------------------------------------------------------------------
+
+
+def read_bench(folder: Path) -> dict:
+    """The bench.json a `vdsg bench` left in `folder`; one-line errors for anything else."""
+    path = Path(folder) / "bench.json"
+    try:
+        report = json.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise VdsgError(f"`{folder}` holds no bench.json; is it a folder `vdsg bench` wrote?") from None
+    except OSError as exc:
+        raise VdsgError(f"cannot read `{path}`: {exc.strerror or exc}") from None
+    except ValueError:
+        raise VdsgError(f"`{path}` is not JSON") from None
+    if not isinstance(report, dict) or not isinstance(report.get("rows"), list) \
+            or not all(isinstance(r, dict) and "seed" in r and "outcome" in r for r in report["rows"]):
+        raise VdsgError(f"`{path}` is not a bench report (no rows with a seed and an outcome)")
+    return report
+
+
+def _cause(row: dict) -> str:
+    death = row.get("death")
+    if not isinstance(death, dict):
+        return ""
+    goal = death.get("goal")
+    return f"{death.get('source', 'unattributed')}" + (f" during {goal}" if goal else "")
+
+
+def bench_page(report: dict, folder: Path, out: Path) -> Path:
+    """Draw one bench's page into `out`."""
+    plt = _pyplot()
+    rows = report["rows"]
+    maps = [m for m in dict.fromkeys(r.get("map") for r in rows) if m is not None]
+    several = len(maps) > 1
+    fig = plt.figure(figsize=PAGE_INCHES, layout="constrained")
+    grid = fig.add_gridspec(2, 2, height_ratios=(1.2, 1.0))
+    ax_time = fig.add_subplot(grid[0, :])
+    ax_outcome = fig.add_subplot(grid[1, 0])
+    ax_death = fig.add_subplot(grid[1, 1])
+    config = report.get("config") or {}
+    counts = Counter(r["outcome"] for r in rows)
+    said = ", ".join(f"{n} {o}" for o, n in counts.most_common())
+    fig.suptitle(f"bench of {len(rows)} episodes · {config.get('engine', '?')} · "
+                 f"map{'s' if several else ''} {', '.join(str(m) for m in (report.get('maps') or maps or ['?']))} · "
+                 f"actor {config.get('actor', '?')} — {said}\n{folder}", fontsize=13)
+
+    labels = [(f"{r.get('map')} " if several else "") + f"seed {r['seed']}" for r in rows]
+    times = [r.get("game_time_s") or 0.0 for r in rows]
+    colours = [OUTCOME_COLOURS.get(r["outcome"], "#333333") for r in rows]
+    ax_time.bar(range(len(rows)), times, color=colours)
+    for i, r in enumerate(rows):
+        cause = _cause(r)
+        if cause:
+            ax_time.text(i, times[i], cause, rotation=90, ha="center", va="bottom", fontsize=8)
+    ax_time.set_xticks(range(len(rows)), labels, rotation=60 if len(rows) > 12 else 0, ha="right" if len(rows) > 12 else "center",
+                       fontsize=8 if len(rows) > 24 else 10)
+    ax_time.set_ylabel("game time (s)")
+    ax_time.set_title("each episode: its game time, coloured by outcome (the cause of death above each death)")
+    top = max(times) if times else 1.0
+    ax_time.set_ylim(0, top * 1.45 + 1)
+    for outcome in [o for o in OUTCOME_COLOURS if o in counts]:
+        ax_time.bar([], [], color=OUTCOME_COLOURS[outcome], label=f"{outcome} ({counts[outcome]})")
+    ax_time.legend(loc="upper right", fontsize=9)
+    ax_time.grid(True, axis="y", alpha=0.3)
+
+    groups = maps if several else [None]
+    outcomes = [o for o in OUTCOME_COLOURS if o in counts] + [o for o in counts if o not in OUTCOME_COLOURS]
+    left = [0] * len(groups)
+    for outcome in outcomes:
+        values = [sum(1 for r in rows if r["outcome"] == outcome and (g is None or r.get("map") == g)) for g in groups]
+        ax_outcome.barh(range(len(groups)), values, left=left, color=OUTCOME_COLOURS.get(outcome, "#333333"), label=outcome)
+        left = [a + b for a, b in zip(left, values)]
+    ax_outcome.set_yticks(range(len(groups)), [str(g) for g in groups] if several else ["all episodes"])
+    ax_outcome.invert_yaxis()
+    ax_outcome.set_xlabel("episodes")
+    ax_outcome.set_title("outcomes per map" if several else "outcomes")
+    ax_outcome.legend(loc="lower right", fontsize=9)
+    ax_outcome.grid(True, axis="x", alpha=0.3)
+
+    causes = Counter(_cause(r) for r in rows if _cause(r))
+    if causes:
+        names = [c for c, _ in causes.most_common()]
+        ax_death.barh(range(len(names)), [causes[c] for c in names], color="#d62728")
+        ax_death.set_yticks(range(len(names)), [_short(c, 40) for c in names])
+        ax_death.invert_yaxis()
+        ax_death.set_xlabel("deaths")
+        ax_death.xaxis.get_major_locator().set_params(integer=True)
+    else:
+        ax_death.text(0.5, 0.5, "no episode died", ha="center", va="center", transform=ax_death.transAxes)
+        ax_death.set_xticks([])
+        ax_death.set_yticks([])
+    ax_death.set_title("causes of death: the last hit's source and the goal at the time")
+    ax_death.grid(True, axis="x", alpha=0.3)
+    return _save(fig, out)
+
+
+def report_record(record: Path, out: Path | None = None) -> Path:
+    run = read_record(record)
+    return run_page(run, Path(out) if out else Path(record).with_suffix(".png"))
+
+
+def report_bench(folder: Path, out: Path | None = None) -> Path:
+    report = read_bench(folder)
+    return bench_page(report, Path(folder), Path(out) if out else Path(folder) / "bench.png")
