@@ -166,12 +166,12 @@ def _draw_receipts(ax, run: RecordedRun, times: Sequence[float]) -> None:
     labels = [_short(o) for o in orders] + (["operator spoke"] if spoken else [])
     ax.set_yticks(range(len(labels)), labels)
     ax.set_ylim(max(len(labels), 1) - 0.5, -0.5)
-    for status, colour in STATUS_COLOURS.items():
-        ax.broken_barh([], (0, 0), color=colour, label=status)
+    from matplotlib.patches import Patch
+
     if not orders and not spoken:
         ax.text(0.5, 0.5, "no orders were given", ha="center", va="center", transform=ax.transAxes)
     else:
-        ax.legend(loc="upper right", fontsize=8, ncol=3)
+        ax.legend(handles=[Patch(color=c, label=s) for s, c in STATUS_COLOURS.items()], loc="upper right", fontsize=8, ncol=3)
     ax.grid(True, axis="x", alpha=0.3)
     _limits(ax, times, step)
 
@@ -264,8 +264,9 @@ def bench_page(report: dict, folder: Path, out: Path) -> Path:
     config = report.get("config") or {}
     counts = Counter(r["outcome"] for r in rows)
     said = ", ".join(f"{n} {o}" for o, n in counts.most_common())
+    named = [str(m) for m in (report.get("maps") or maps) if m is not None]
     fig.suptitle(f"bench of {len(rows)} episodes · {config.get('engine', '?')} · "
-                 f"map{'s' if several else ''} {', '.join(str(m) for m in (report.get('maps') or maps or ['?']))} · "
+                 f"{('maps ' if several else 'map ') + ', '.join(named) if named else 'the default map'} · "
                  f"actor {config.get('actor', '?')} — {said}\n{folder}", fontsize=13)
 
     labels = [(f"{r.get('map')} " if several else "") + f"seed {r['seed']}" for r in rows]
@@ -282,9 +283,10 @@ def bench_page(report: dict, folder: Path, out: Path) -> Path:
     ax_time.set_title("each episode: its game time, coloured by outcome (the cause of death above each death)")
     top = max(times) if times else 1.0
     ax_time.set_ylim(0, top * 1.45 + 1)
-    for outcome in [o for o in OUTCOME_COLOURS if o in counts]:
-        ax_time.bar([], [], color=OUTCOME_COLOURS[outcome], label=f"{outcome} ({counts[outcome]})")
-    ax_time.legend(loc="upper right", fontsize=9)
+    from matplotlib.patches import Patch
+
+    ax_time.legend(handles=[Patch(color=OUTCOME_COLOURS.get(o, "#333333"), label=f"{o} ({n})") for o, n in counts.most_common()],
+                   loc="upper right", fontsize=9)
     ax_time.grid(True, axis="y", alpha=0.3)
 
     groups = maps if several else [None]
@@ -292,11 +294,12 @@ def bench_page(report: dict, folder: Path, out: Path) -> Path:
     left = [0] * len(groups)
     for outcome in outcomes:
         values = [sum(1 for r in rows if r["outcome"] == outcome and (g is None or r.get("map") == g)) for g in groups]
-        ax_outcome.barh(range(len(groups)), values, left=left, color=OUTCOME_COLOURS.get(outcome, "#333333"), label=outcome)
+        ax_outcome.barh(range(len(groups)), values, left=left, height=0.5, color=OUTCOME_COLOURS.get(outcome, "#333333"), label=outcome)
         left = [a + b for a, b in zip(left, values)]
     ax_outcome.set_yticks(range(len(groups)), [str(g) for g in groups] if several else ["all episodes"])
     ax_outcome.invert_yaxis()
     ax_outcome.set_xlabel("episodes")
+    ax_outcome.xaxis.get_major_locator().set_params(integer=True)
     ax_outcome.set_title("outcomes per map" if several else "outcomes")
     ax_outcome.legend(loc="lower right", fontsize=9)
     ax_outcome.grid(True, axis="x", alpha=0.3)

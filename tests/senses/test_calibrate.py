@@ -1,14 +1,13 @@
 """`vdsg calibrate depth`: clean-ray wall samples on a synthetic map, the PNG, bad input, a real run."""
 
+import io
 import math
-import struct
-import zlib
 
 import numpy as np
 import pytest
 
 from vdsg.cli import main
-from vdsg.commands.calibrate import _png, scatter_png
+from vdsg.commands.calibrate import scatter_png
 from vdsg.engines.base import Pose
 from vdsg.doom.wad import DoomMap, Linedef
 from vdsg.doom.calibration import RayCaster, wall_pairs
@@ -42,25 +41,17 @@ def test_wall_pairs_use_the_perpendicular_distance_at_the_horizon_row():
     assert all(v == 50.0 for _, v in pairs)
 
 
-def test_the_png_is_a_valid_rgb_image():
-    image = np.zeros((5, 7, 3), np.uint8)
-    image[2, 3] = (255, 0, 0)
-    data = _png(image)
-    assert data[:8] == b"\x89PNG\r\n\x1a\n"
-    width, height, depth, colour = struct.unpack(">IIBB", data[16:26])
-    assert (width, height, depth, colour) == (7, 5, 8, 2)
-    idat = data.index(b"IDAT")
-    length = struct.unpack(">I", data[idat - 4:idat])[0]
-    raw = zlib.decompress(data[idat + 4: idat + 4 + length])
-    rows = np.frombuffer(raw, np.uint8).reshape(5, 1 + 7 * 3)
-    assert np.all(rows[:, 0] == 0) and tuple(rows[2, 1 + 9: 1 + 12]) == (255, 0, 0)
+def test_the_scatter_is_a_png_with_points_fits_and_the_papers_lines():
+    from PIL import Image
 
-
-def test_the_scatter_draws_points_and_fits():
     walls = [(d, 0.14 * d - 2) for d in np.linspace(50, 900, 50)]
     sprites = [(d, 0.136 * d - 0.8) for d in np.linspace(50, 900, 50)]
     fits = {"walls": fit_depth(*zip(*walls)), "sprites": fit_depth(*zip(*sprites))}
-    assert len(scatter_png(walls, sprites, fits, 127)) > 1000
+    data = scatter_png(walls, sprites, fits, 127)
+    image = Image.open(io.BytesIO(data))
+    assert image.format == "PNG" and image.size == (1000, 625)
+    pixels = np.asarray(image.convert("RGB"))
+    assert (pixels.min(axis=2) < 250).mean() > 0.02  # something is drawn, not a blank page
 
 
 def test_no_walk_is_refused_in_one_line(capsys):

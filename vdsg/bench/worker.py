@@ -46,6 +46,7 @@ class Episode:
     config: RunConfig
     record_path: str
     map: str | None = None
+    rerun_path: str | None = None  # where the episode's Rerun recording goes (`bench --rerun`), if anywhere
 
     @property
     def key(self) -> str:
@@ -58,6 +59,14 @@ Player = Callable[[Episode], dict]
 def play_episode(episode: Episode) -> dict:
     """The default player: build the run as `vdsg play` would and play it; the referee's summary."""
     built = build_run(episode.config, record_path=Path(episode.record_path), console=Console("quiet", io.StringIO()))
+    if episode.rerun_path is not None:
+        from vdsg.viewer import attach_rerun
+
+        try:
+            attach_rerun(built, Path(episode.rerun_path))
+        except BaseException:
+            built.close()
+            raise
     return built.play()
 
 

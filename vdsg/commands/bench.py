@@ -41,6 +41,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--workers", type=int, metavar="N", help="worker processes (default: one per core)")
     parser.add_argument("--out", metavar="DIR", help="where the records go (default runs/bench-<timestamp>/)")
     parser.add_argument("--json", action="store_true", help="print one JSON object with a row per episode and the summary")
+    parser.add_argument("--rerun", metavar="DIR", help="also save a Rerun recording per episode, DIR/<record name>.rrd")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -51,6 +52,8 @@ def run(args: argparse.Namespace) -> int:
     seeds = list(range(args.seed_base, args.seed_base + args.seeds))
     maps = list(dict.fromkeys(args.maps)) if args.maps else None
     episodes = episodes_for(config, seeds, out_dir, maps)
+    if args.rerun:
+        episodes = [replace(e, rerun_path=str(Path(args.rerun) / f"{e.key}.rrd")) for e in episodes]
     _refuse_existing(episodes, out_dir)
     for m in maps or [config.map]:
         _preflight(replace(config, map=m))
@@ -59,14 +62,19 @@ def run(args: argparse.Namespace) -> int:
     print(f"bench: {len(episodes)} episodes on {workers} worker(s), records in {out_dir}/", file=sys.stderr, flush=True)
 
     done = 0
+    from vdsg.progress import Progress
+
+    bar = Progress(len(episodes), "bench", quiet=args.json, unit="episode")
 
     def progress(row) -> None:
         nonlocal done
         done += 1
-        print(progress_line(done, len(episodes), row), file=sys.stderr, flush=True)
+        bar.say(progress_line(done, len(episodes), row))
+        bar.update()
 
     started = time.perf_counter()
-    result = run_bench(episodes, workers=workers, on_row=progress)
+    with bar:
+        result = run_bench(episodes, workers=workers, on_row=progress)
     summary = summarise(result.rows, requested=result.requested)
     meta = {
         "config": {k: v for k, v in config.to_json().items() if k != "seed"},
@@ -115,7 +123,8 @@ def _out_dir(out: str | None) -> Path:
 
 
 def _refuse_existing(episodes, out_dir: Path) -> None:
-    for path in [Path(e.record_path) for e in episodes] + [out_dir / "bench.json"]:
+    for path in [Path(e.record_path) for e in episodes] + [Path(e.rerun_path) for e in episodes if e.rerun_path] \
+            + [out_dir / "bench.json"]:
         if path.exists():
             raise VdsgError(f"`{path}` already exists; choose another --out")
 

@@ -3,14 +3,13 @@
 A short scripted walk on the map collects walls seen along clean rays (the nearest line is one-sided)
 and visible sprites at their known positions (vdsg.doom.calibration); each set is fitted as
 depth = slope·d⊥ + intercept (vdsg.doom.depth.fit_depth). Prints both fits beside the
-paper's figures and writes a PNG scatter with the fitted lines.
+paper's figures and draws the scatter with both fits and the paper's lines (matplotlib, Agg).
 """
 
 from __future__ import annotations
 
 import argparse
-import struct
-import zlib
+import io
 from pathlib import Path
 
 import numpy as np
@@ -20,11 +19,11 @@ from vdsg.doom.depth import DepthFit, fit_depth, saturation
 NAME = "calibrate"
 HELP = "measure a sensor's scale on a real engine: `depth` fits ViZDoom's depth buffer to map distances"
 
-# The paper's figures at 640×480 (issue 5), printed beside ours.
-PAPER = {
-    "walls": "depth = 0.1309·d⊥ − 1.04, 7.64 map units per step, 1336 samples",
-    "sprites": "depth = 0.1360·d⊥ − 0.82, 7.35 map units per step, 367 samples",
-}
+# The paper's fits at 640×480 (docs/measurements.md), printed beside ours and drawn on the scatter:
+# (slope, intercept, samples).
+PAPER_FITS = {"walls": (0.1309, -1.04, 1336), "sprites": (0.1360, -0.82, 367)}
+PAPER = {name: f"depth = {a:.4f}·d⊥ − {abs(b):.2f}, {1 / a:.2f} map units per step, {n} samples"
+         for name, (a, b, n) in PAPER_FITS.items()}
 COLUMN_STEP = {240: 4, 480: 8}  # sample one screen column in this many: 80 rays a frame
 # Clean rays to walls are mostly short ones (farther, something two-sided is usually in between),
 # and within a few metres the buffer reads about two steps under the far-range line; the walls
@@ -42,6 +41,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--decisions", type=int, default=1200, help="length of the walk (default 1200)")
     parser.add_argument("--png", metavar="PATH", help="where to write the scatter (default depth-<map>-<resolution>.png)")
+    parser.add_argument("--quiet", action="store_true", help="no progress bar on the terminal")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -53,7 +53,7 @@ def run(args: argparse.Namespace) -> int:
         raise CalibrationError(f"`{args.decisions}` decisions is no walk: give a positive number")
     with VizDoomEngine(iwad=args.iwad, map_name=args.map, skill=args.skill, resolution=args.resolution) as engine:
         caster = RayCaster(load_map(str(engine.iwad), engine.map_name))
-        samples = collect(engine, caster, args.decisions, args.seed)
+        samples = collect(engine, caster, args.decisions, args.seed, quiet=args.quiet)
     height = int(args.resolution.lower().split("x")[1])
     fits = {}
     for name, pairs in (("walls", samples.walls), ("sprites", samples.sprites)):
@@ -73,21 +73,27 @@ def run(args: argparse.Namespace) -> int:
     else:
         print(f"  {far_name}: {len(far)} samples, too few to fit")
     png = Path(args.png or f"depth-{engine.map_name}-{args.resolution}.png")
-    png.write_bytes(scatter_png(samples.walls, samples.sprites, fits, saturation(height)))
+    try:
+        png.write_bytes(scatter_png(samples.walls, samples.sprites, fits, saturation(height),
+                                    title=f"ViZDoom depth buffer at {args.resolution} on {engine.map_name}, "
+                                          f"{args.decisions} decisions, seed {args.seed}"))
+    except OSError as exc:
+        raise CalibrationError(f"cannot write `{png}`: {exc.strerror or exc}") from None
     print(f"  scatter with the fits: {png}")
     return 0
 
 
-def collect(engine, caster, decisions: int, seed: int):
+def collect(engine, caster, decisions: int, seed: int, *, quiet: bool = False):
     """Walk the map and gather wall and sprite pairs (a new episode after each death or exit)."""
     from vdsg.doom.calibration import CalibrationWalk, Samples, detail_sprite_pairs, wall_pairs
+    from vdsg.progress import tracked
     from vdsg.spec import BUTTONS, Button, ButtonVector, concrete_atoms, mask_command
 
     samples = Samples()
     walker = CalibrationWalk(engine.units, caster, np.random.default_rng(seed))
     obs = engine.reset(seed)
     step = COLUMN_STEP.get(engine_height(engine), 8)
-    for n in range(decisions):
+    for n in tracked(range(decisions), decisions, "calibrating: walking", quiet=quiet, unit="decision"):
         if obs.terminal:
             obs = engine.reset(seed + n)
             walker = CalibrationWalk(engine.units, caster, np.random.default_rng(seed + n))
@@ -114,41 +120,41 @@ def engine_height(engine) -> int:
 # --- the scatter -------------------------------------------------------------------------------
 
 
-def scatter_png(walls, sprites, fits: dict[str, DepthFit], top: int, size: tuple[int, int] = (640, 400)) -> bytes:
-    """A PNG: walls in blue, sprites in red, each fit as a darker line; axes d⊥ (x) and depth (y)."""
-    width, height = size
-    canvas = np.full((height, width, 3), 255, dtype=np.uint8)
+def scatter_png(walls, sprites, fits: dict[str, DepthFit], top: int, *, title: str = "ViZDoom depth buffer") -> bytes:
+    """The scatter as PNG bytes: wall and sprite samples, both fits, the paper's two lines, a legend;
+    x in map units (d⊥), y in depth steps up to the buffer's saturation `top`."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
     every = [d for d, _ in walls + sprites]
     x_max = max(every) * 1.05 if every else 1.0
-    margin = 20
-
-    def px(d, v):
-        x = margin + (np.asarray(d, float) / x_max) * (width - 2 * margin)
-        y = height - margin - (np.asarray(v, float) / top) * (height - 2 * margin)
-        return np.clip(x.astype(int), 0, width - 1), np.clip(y.astype(int), 0, height - 1)
-
-    canvas[height - margin, margin:width - margin] = 0  # the axes
-    canvas[margin:height - margin, margin] = 0
-    for pairs, colour in ((walls, (60, 90, 220)), (sprites, (220, 50, 50))):
-        if pairs:
-            x, y = px(*zip(*pairs))
-            canvas[y, x] = colour
-    for name, colour in (("walls", (0, 0, 120)), ("sprites", (120, 0, 0))):
-        if name in fits:
-            d = np.linspace(0, x_max, 2000)
-            x, y = px(d, fits[name].slope * d + fits[name].intercept)
-            inside = (y > margin) & (y < height - margin)
-            canvas[y[inside], x[inside]] = colour
-    return _png(canvas)
-
-
-def _png(rgb: np.ndarray) -> bytes:
-    """Encode an (H, W, 3) uint8 image as PNG (no filter, zlib)."""
-    height, width, _ = rgb.shape
-    raw = b"".join(b"\x00" + rgb[r].tobytes() for r in range(height))
-
-    def chunk(kind: bytes, data: bytes) -> bytes:
-        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF)
-
-    header = struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)
-    return b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header) + chunk(b"IDAT", zlib.compress(raw, 6)) + chunk(b"IEND", b"")
+    fig, ax = plt.subplots(figsize=(10, 6.25), layout="constrained")
+    try:
+        for pairs, name, colour in ((walls, "walls", "#1f77b4"), (sprites, "sprites", "#d62728")):
+            if pairs:
+                d, v = zip(*pairs)
+                ax.scatter(d, v, s=6, alpha=0.35, color=colour, linewidths=0, label=f"{name}: {len(pairs)} samples")
+        d = np.linspace(0.0, x_max, 200)
+        for name, colour in (("walls", "#0b3d91"), ("sprites", "#8b0000")):
+            if name in fits:
+                fit = fits[name]
+                ax.plot(d, fit.slope * d + fit.intercept, color=colour, linewidth=2,
+                        label=f"{name}, this fit: {fit.slope:.4f}·d⊥ {'+' if fit.intercept >= 0 else '−'} {abs(fit.intercept):.2f}")
+            slope, intercept, _ = PAPER_FITS[name]
+            ax.plot(d, slope * d + intercept, color=colour, linewidth=1.5, linestyle="--",
+                    label=f"{name}, the paper at 640×480: {slope:.4f}·d⊥ − {abs(intercept):.2f}")
+        ax.axhline(top, color="#555555", linewidth=1, linestyle=":", label=f"the buffer saturates at {top}")
+        ax.set_xlim(0, x_max)
+        ax.set_ylim(0, top * 1.05)
+        ax.set_xlabel("perpendicular distance d⊥ (map units)")
+        ax.set_ylabel("depth buffer value (depth steps)")
+        ax.set_title(title)
+        ax.grid(True, alpha=0.3)
+        ax.legend(loc="upper left", fontsize=9, markerscale=3)
+        out = io.BytesIO()
+        fig.savefig(out, format="png", dpi=100)
+    finally:
+        plt.close(fig)
+    return out.getvalue()

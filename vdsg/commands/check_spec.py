@@ -40,7 +40,12 @@ def run(args: argparse.Namespace) -> int:
     queries = [pose(ob) for ob in selected(args.only)]
     if args.smt2 is not None:
         write_smt2(queries, args.smt2)
-    results = [discharge(q.obligation, timeout_s=args.timeout, query=q) for q in queries]
+        print(f"smt2: {len(queries)} file(s) in {args.smt2}/ (one per obligation, `<id>.smt2`; unsat = holds)",
+              file=sys.stderr if args.json else sys.stdout)
+    from vdsg.progress import tracked
+
+    results = [discharge(q.obligation, timeout_s=args.timeout, query=q)
+               for q in tracked(queries, len(queries), "proving", quiet=args.json, unit="obligation")]
     if args.json:
         json.dump(report(results, z3.get_version_string()), sys.stdout, indent=2, ensure_ascii=False)
         print()

@@ -30,7 +30,10 @@ def run(args: argparse.Namespace) -> int:
         from vdsg.intake.fuzz import run_fuzz
     except ModuleNotFoundError as exc:
         raise VdsgError(f"fuzz-orders needs `{exc.name}` (install the test extra: pip install 'vdsg[test]')") from None
-    counts = run_fuzz(args.examples, args.seed)
+    from vdsg.progress import Progress
+
+    with Progress(args.examples, "fuzzing orders", quiet=args.json, unit="session") as bar:
+        counts = run_fuzz(args.examples, args.seed, on_session=bar.update)
     report = counts.to_json()
     if args.json:
         print(json.dumps(report))

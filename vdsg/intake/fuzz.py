@@ -15,7 +15,7 @@ import re
 import traceback
 from collections import Counter
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Callable
 
 from hypothesis import HealthCheck, Phase, given, seed, settings
 from hypothesis import strategies as st
@@ -198,8 +198,9 @@ def check_session(texts: list[str], counts: FuzzCounts) -> None:
             counts.refused[cause] += 1
 
 
-def run_fuzz(examples: int, seed_value: int) -> FuzzCounts:
-    """Hypothesis-driven sessions, `examples` of them, reproducible from `seed_value`."""
+def run_fuzz(examples: int, seed_value: int, on_session: Callable[[], None] | None = None) -> FuzzCounts:
+    """Hypothesis-driven sessions, `examples` of them, reproducible from `seed_value`; `on_session`
+    is called after each one (a progress bar)."""
     counts = FuzzCounts()
 
     @seed(seed_value)
@@ -213,6 +214,8 @@ def run_fuzz(examples: int, seed_value: int) -> FuzzCounts:
     @given(sessions())
     def fuzz(texts: list[str]) -> None:
         check_session(texts, counts)
+        if on_session is not None:
+            on_session()
 
     fuzz()
     return counts
