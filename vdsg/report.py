@@ -178,10 +178,10 @@ def _draw_receipts(ax, run: RecordedRun, times: Sequence[float]) -> None:
 
 def _draw_vitals(ax, run: RecordedRun, times: Sequence[float]) -> None:
     ax.set_title("health and armour")
-    ax.plot(times, [d.vitals.health for d in run.decisions], color="#d62728", label="health")
+    ax.plot(times, [d.vitals.health for d in run.decisions], color="#d62728", label="health", drawstyle="steps-post")
     armour = [d.vitals.armour for d in run.decisions]
     if any(a is not None for a in armour):
-        ax.plot(times, [float("nan") if a is None else a for a in armour], color="#1f77b4", label="armour")
+        ax.plot(times, [float("nan") if a is None else a for a in armour], color="#1f77b4", label="armour", drawstyle="steps-post")
     hits = [(t, float(d.damage.get("amount", 0) or 0)) for d, t in zip(run.decisions, times) if d.damage]
     if hits:
         ax.vlines([t for t, _ in hits], 0, [a for _, a in hits], color="#000000", linewidth=1.5, label="hit (points)")

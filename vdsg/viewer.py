@@ -27,6 +27,7 @@ finalised is checked instead (`check_for_rrd_footer`) and said in one line if it
 
 from __future__ import annotations
 
+import io
 import os
 import sys
 import uuid
@@ -41,6 +42,11 @@ from vdsg.facts import Facts
 
 APP_ID = "vdsg"
 JPEG_QUALITY = 75
+# Decisions are kept in memory and sent as columns (`send_columns`) this many at a time: building
+# an archetype costs the SDK about as much per call whatever its size, so one call per entity per
+# FLUSH_EVERY decisions, instead of a dozen calls every decision, is what keeps the recording cheap.
+# At most this many decisions are lost if the process is killed outright; `finish` sends the rest.
+FLUSH_EVERY = 32
 TRAIL_POINTS = 2048  # at most this many trail points are kept; past it, every other one is dropped
 
 Segment = tuple[tuple[float, float], tuple[float, float], bool]  # (v1, v2, blocks): one map line
@@ -82,6 +88,7 @@ class RerunLog:
         self._goal: str | None = None
         self._receipts: dict[str, tuple[str, str | None]] = {}
         self.decisions = 0
+        self._columns = Columns()
         self.failed: str | None = None  # why logging stopped, if it did; the run itself goes on
         self._rec = rr.RecordingStream(APP_ID, recording_id=recording_id or str(uuid.uuid4()))
         try:
@@ -116,6 +123,8 @@ class RerunLog:
         rr = self._rr
         rec, self._rec = self._rec, None
         try:
+            if self.failed is None:
+                self._columns.send(rr, rec)
             if summary is not None and self.failed is None:
                 text = (f"{summary.get('outcome')} after {summary.get('decisions')} decisions; damage dealt "
                         f"{_points(summary.get('damage_dealt'))}, taken {_points(summary.get('damage_taken'))}")
@@ -155,72 +164,69 @@ class RerunLog:
     # --- what one decision logs ----------------------------------------------------------------
 
     def _log_decision(self, obs: Observation, facts: Facts, line: Mapping[str, Any]) -> None:
-        rr, rec = self._rr, self._rec
-        rec.set_time("decision", sequence=int(line["n"]))
-        rec.set_time("game_time", duration=obs.tic / self.units.tics_per_second)
+        cols = self._columns
+        cols.at(int(line["n"]), obs.tic / self.units.tics_per_second)
         if obs.frame is not None:
-            rec.log("frame", rr.Image(np.ascontiguousarray(obs.frame), color_model="RGB").compress(JPEG_QUALITY))
+            cols.add("frame", "jpeg", jpeg(obs.frame))
         self._log_map(obs, facts)
         self._log_words(line)
         self._log_numbers(obs)
+        if cols.pending >= FLUSH_EVERY:
+            cols.send(self._rr, self._rec)
 
     def _log_map(self, obs: Observation, facts: Facts) -> None:
-        rr, rec = self._rr, self._rec
+        cols, radius = self._columns, self.units.player_radius
         here = _flip(obs.pose.x, obs.pose.y)
         heading = np.radians(obs.pose.angle_deg)
         arrow = self.units.units_per_metre * np.array([np.cos(heading), -np.sin(heading)])
-        rec.log("map/pilot/position", rr.Points2D([here], colors=[PILOT], radii=self.units.player_radius))
-        rec.log("map/pilot/heading", rr.Arrows2D(origins=[here], vectors=[arrow], colors=[PILOT]))
+        cols.add("map/pilot/position", "points", ([here], None, PILOT, radius))
+        cols.add("map/pilot/heading", "arrows", (here, (float(arrow[0]), float(arrow[1])), PILOT))
         if self._trail.add(obs.pose.x, obs.pose.y):
-            rec.log("map/trail", rr.LineStrips2D([self._trail.points()], colors=[PILOT]))
+            cols.add("map/trail", "strips", ([self._trail.points()], PILOT))
         self._log_route()
         seen = [e for e in facts.enemies if e.in_view]
-        rec.log("map/enemies", rr.Points2D([_flip(e.x, e.y) for e in seen], colors=[ENEMY] * len(seen),
-                                           labels=[e.kind for e in seen], radii=self.units.player_radius))
+        cols.add("map/enemies", "points", ([_flip(e.x, e.y) for e in seen], [e.kind for e in seen], ENEMY, radius))
         shown = [p for p in facts.pickups if p.in_view]
-        rec.log("map/pickups", rr.Points2D([_flip(p.x, p.y) for p in shown], colors=[PICKUP] * len(shown),
-                                           labels=[p.name for p in shown], radii=self.units.player_radius / 2))
+        cols.add("map/pickups", "points", ([_flip(p.x, p.y) for p in shown], [p.name for p in shown], PICKUP, radius / 2))
 
     def _log_route(self) -> None:
-        """The route ahead, when the lane planned one this decision; cleared when it did not."""
+        """The route ahead, when the lane planned one this decision; an empty route when it did not."""
         plan = getattr(self._route_source, "last_plan", None)
         path = getattr(plan, "path", None) if plan is not self._last_plan else None
         self._last_plan = plan
         if path:
-            self._rec.log("map/route", self._rr.LineStrips2D([[_flip(x, y) for x, y in path]], colors=[ROUTE]))
+            self._columns.add("map/route", "strips", ([[_flip(x, y) for x, y in path]], ROUTE))
             self._route_shown = True
         elif self._route_shown:
-            self._rec.log("map/route", self._rr.Clear(recursive=False))
+            self._columns.add("map/route", "strips", ([], ROUTE))
             self._route_shown = False
 
     def _log_words(self, line: Mapping[str, Any]) -> None:
-        rr, rec = self._rr, self._rec
+        cols = self._columns
         goal, reason = line["goal"], line["reason"]
         target = " ".join(x for x in (line.get("target"), line.get("route")) if x)
-        level = rr.TextLogLevel.INFO if goal != self._goal else rr.TextLogLevel.DEBUG
-        rec.log("log/goal", rr.TextLog(f"{goal}: {reason}" + (f"; {target}" if target else ""), level=level))
+        level = "INFO" if goal != self._goal else "DEBUG"
+        cols.add("log/goal", "text", (f"{goal}: {reason}" + (f"; {target}" if target else ""), level))
         self._goal = goal
         for r in line["receipts"]:
             state = (r["status"], r.get("reason"))
             if self._receipts.get(r["order"]) != state:
                 self._receipts[r["order"]] = state
                 tail = f": {state[1]}" if state[1] else ""
-                level = rr.TextLogLevel.INFO if state[0] == "in force" else rr.TextLogLevel.WARN
-                rec.log("log/orders", rr.TextLog(f"`{r['order']}` {state[0]}{tail}", level=level))
+                cols.add("log/orders", "text", (f"`{r['order']}` {state[0]}{tail}", "INFO" if state[0] == "in force" else "WARN"))
         hit = line.get("damage")
         if hit:
-            rec.log("log/damage", rr.TextLog(f"{hit['amount']:.0f} damage from {hit['source']} while {hit['goal']}",
-                                             level=rr.TextLogLevel.WARN))
-        rec.log("decision", rr.TextDocument(decision_page(line), media_type=rr.MediaType.MARKDOWN))
+            cols.add("log/damage", "text", (f"{hit['amount']:.0f} damage from {hit['source']} while {hit['goal']}", "WARN"))
+        cols.add("decision", "markdown", decision_page(line))
 
     def _log_numbers(self, obs: Observation) -> None:
-        rr, rec = self._rr, self._rec
-        rec.log("vitals/health", rr.Scalars(float(obs.health)))
+        cols = self._columns
+        cols.add("vitals/health", "scalar", float(obs.health))
         if obs.armour is not None:
-            rec.log("vitals/armour", rr.Scalars(float(obs.armour)))
+            cols.add("vitals/armour", "scalar", float(obs.armour))
         for name in ("damage_dealt", "damage_taken"):
             if name in obs.counters:
-                rec.log(f"damage/{name.removeprefix('damage_')}", rr.Scalars(float(obs.counters[name])))
+                cols.add(f"damage/{name.removeprefix('damage_')}", "scalar", float(obs.counters[name]))
 
     def _log_walls(self, walls: Sequence[Segment]) -> None:
         rr = self._rr
@@ -228,6 +234,74 @@ class RerunLog:
             strips = [[_flip(*v1), _flip(*v2)] for v1, v2, b in walls if b == blocks]
             if strips:
                 self._rec.log(name, rr.LineStrips2D(strips, colors=[colour]), static=True)
+
+
+class Columns:
+    """The rows logged since the last send, per entity: (decision, game time, payload), and each
+    entity's kind, which says how its payloads become one column list for `send_columns`."""
+
+    def __init__(self) -> None:
+        self._rows: dict[str, list[tuple[int, float, Any]]] = {}
+        self._kinds: dict[str, str] = {}
+        self._now = (0, 0.0)
+        self.pending = 0  # decisions since the last send
+
+    def at(self, n: int, seconds: float) -> None:
+        self._now = (n, seconds)
+        self.pending += 1
+
+    def add(self, entity: str, kind: str, payload: Any) -> None:
+        self._kinds[entity] = kind
+        self._rows.setdefault(entity, []).append((*self._now, payload))
+
+    def send(self, rr, rec) -> None:
+        rows, self._rows, self.pending = self._rows, {}, 0
+        for entity, entries in rows.items():
+            if not entries:
+                continue
+            indexes = [rr.TimeColumn("decision", sequence=[n for n, _, _ in entries]),
+                       rr.TimeColumn("game_time", duration=[t for _, t, _ in entries])]
+            rec.send_columns(entity, indexes=indexes, columns=_column(rr, self._kinds[entity], [p for _, _, p in entries]))
+
+
+def _column(rr, kind: str, payloads: list):
+    """One entity's payloads as the archetype's columns (one row per payload)."""
+    if kind == "scalar":
+        return rr.Scalars.columns(scalars=np.array(payloads, dtype=np.float64))
+    if kind == "text":
+        return rr.TextLog.columns(text=[t for t, _ in payloads], level=[lv for _, lv in payloads])
+    if kind == "markdown":
+        return rr.TextDocument.columns(text=payloads, media_type=[rr.MediaType.MARKDOWN] * len(payloads))
+    if kind == "jpeg":
+        return rr.EncodedImage.columns(blob=payloads, media_type=["image/jpeg"] * len(payloads))
+    if kind == "arrows":
+        return rr.Arrows2D.columns(origins=np.array([o for o, _, _ in payloads], dtype=np.float64),
+                                   vectors=np.array([v for _, v, _ in payloads], dtype=np.float64),
+                                   colors=[c for _, _, c in payloads])
+    if kind == "points":
+        points = [p for ps, _, _, _ in payloads for p in ps]
+        lengths = [len(ps) for ps, _, _, _ in payloads]
+        colours = [c for ps, _, c, _ in payloads for _ in ps]
+        radii = [r for ps, _, _, r in payloads for _ in ps]
+        fields: dict[str, Any] = {"positions": np.array(points, dtype=np.float64).reshape(-1, 2), "colors": colours,
+                                  "radii": np.array(radii, dtype=np.float32)}
+        if any(labels is not None for _, labels, _, _ in payloads):
+            fields["labels"] = [str(x) for _, labels, _, _ in payloads for x in (labels or [])]
+        return rr.Points2D.columns(**fields).partition(lengths)
+    if kind == "strips":
+        strips = [np.array(s, dtype=np.float64).reshape(-1, 2) for ss, _ in payloads for s in ss]
+        colours = [c for ss, c in payloads for _ in ss]
+        return rr.LineStrips2D.columns(strips=strips, colors=colours).partition([len(ss) for ss, _ in payloads])
+    raise ValueError(f"no column kind `{kind}`")
+
+
+def jpeg(frame: np.ndarray) -> bytes:
+    """The rendered view, JPEG-compressed (Pillow, which the SDK itself uses for this)."""
+    from PIL import Image
+
+    out = io.BytesIO()
+    Image.fromarray(np.ascontiguousarray(frame), mode="RGB").save(out, format="JPEG", quality=JPEG_QUALITY)
+    return out.getvalue()
 
 
 class Trail:

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import subprocess
+import sys
 import warnings
 from collections import defaultdict
 from pathlib import Path
@@ -15,7 +17,7 @@ def read_rrd(path: Path) -> dict[str, list[dict]]:
 
     rows: dict[str, list[dict]] = defaultdict(list)
     with warnings.catch_warnings():
-        warnings.simplefilter("ignore")  # the file has no footer on purpose (vdsg/viewer.py says why)
+        warnings.simplefilter("error")  # a file without its footer warns here: make that a failure
         chunks = list(RrdReader(str(path)).stream())
     for chunk in chunks:
         batch = chunk.to_record_batch()
@@ -34,3 +36,16 @@ def read_rrd(path: Path) -> dict[str, list[dict]]:
 def component(rows: list[dict], name: str) -> list:
     """One component's values over an entity's rows (rows without it are skipped)."""
     return [r[name] for r in rows if r.get(name) is not None]
+
+
+def verify_rrd(path: Path) -> tuple[bool, str]:
+    """Rerun's own verification of a file: the footer (the SDK's check) and `rerun rrd verify`
+    (the CLI installed with the SDK, beside this Python). (passed, what it said)."""
+    from rerun_bindings import check_for_rrd_footer
+
+    if not check_for_rrd_footer(str(path)):
+        return False, "no RRD footer"
+    cli = Path(sys.executable).parent / "rerun"
+    done = subprocess.run([str(cli), "rrd", "verify", str(path)], capture_output=True, text=True, timeout=120)
+    said = (done.stdout + done.stderr).strip().splitlines()
+    return done.returncode == 0, said[-1] if said else ""

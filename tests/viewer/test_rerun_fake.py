@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import io
 import json
+import os
+from pathlib import Path
 from dataclasses import dataclass
 
 import numpy as np
@@ -23,7 +25,7 @@ from vdsg.session import Run, RunConfig
 from vdsg.engines.fake_situation import FakeSituation
 from vdsg.viewer import TRAIL_POINTS, RerunLog, Trail, attach_rerun
 
-from .rrd import MAGIC, component, read_rrd
+from .rrd import MAGIC, component, read_rrd, verify_rrd
 
 DECISIONS = 60
 
@@ -69,6 +71,32 @@ def test_the_file_is_an_rrd_rerun_reads_back(recorded):
     for entity in ("/frame", "/map/pilot/position", "/map/pilot/heading", "/decision", "/log/goal",
                    "/vitals/health", "/damage/dealt", "/damage/taken"):
         assert [r["decision"] for r in entities[entity]] == list(range(DECISIONS)), entity
+
+
+def test_the_file_passes_rerun_verification_and_printed_nothing(recorded, capfd):
+    tmp, summary, log, entities = recorded
+    passed, said = verify_rrd(tmp / "run.rrd")
+    assert passed, said
+    assert log.finalised()
+
+
+def test_a_recorded_run_prints_nothing_of_reruns(tmp_path):
+    """In a fresh process (the SDK reads RUST_LOG once, at its first import): no line on stderr."""
+    import subprocess
+    import sys
+
+    script = (
+        "import sys; from pathlib import Path; sys.path.insert(0, sys.argv[1])\n"
+        "from tests.viewer.test_rerun_fake import fake_run\n"
+        "from vdsg.viewer import attach_rerun\n"
+        "run = fake_run(Path(sys.argv[2])); attach_rerun(run, Path(sys.argv[2]) / 'run.rrd'); run.play()\n"
+    )
+    root = Path(__file__).resolve().parents[2]
+    env = {k: v for k, v in os.environ.items() if k != "RUST_LOG"}
+    done = subprocess.run([sys.executable, "-c", script, str(root), str(tmp_path)], capture_output=True, text=True,
+                          env=env, timeout=120)
+    assert done.returncode == 0 and done.stderr == "" and done.stdout == "", done.stderr
+    assert verify_rrd(tmp_path / "run.rrd")[0]
 
 
 def test_scalars_and_words_match_the_record(recorded):
