@@ -158,14 +158,19 @@ def _draw_receipts(ax, run: RecordedRun, times: Sequence[float]) -> None:
             if status is not None:
                 ax.broken_barh([(start, width)], (row - 0.35, 0.7), color=STATUS_COLOURS.get(status, "#333333"))
     at = {d.n: t for d, t in zip(run.decisions, times)}
-    spoken = [(at.get(k.n, times[-1] if times else 0.0), k) for k in run.intakes]
+    # Phrases taken before the first decision are the standing orders above; the ones marked here
+    # were spoken during the run.
+    first = run.decisions[0].n if run.decisions else 0
+    spoken = [(at.get(k.n, times[-1] if times else 0.0), k) for k in run.intakes if k.n > first]
     top = len(orders)
     for t, k in spoken:
-        ax.plot(t, top, marker="v", markersize=9, color={"accepted": "#2ca02c", "refused": "#ff7f0e"}.get(k.verdict, "#7f7f7f"),
-                linestyle="none")
+        colour = {"accepted": "#2ca02c", "refused": "#ff7f0e"}.get(k.verdict, "#7f7f7f")
+        ax.plot(t, top, marker="v", markersize=9, color=colour, linestyle="none")
+        ax.annotate(f"`{_short(k.text, 24)}` {k.verdict}", (t, top), xytext=(4, -3), textcoords="offset points",
+                    fontsize=8, va="top")
     labels = [_short(o) for o in orders] + (["operator spoke"] if spoken else [])
     ax.set_yticks(range(len(labels)), labels)
-    ax.set_ylim(max(len(labels), 1) - 0.5, -0.5)
+    ax.set_ylim(max(len(labels), 1) - 0.5, -1.5)  # a free band at the top for the legend
     from matplotlib.patches import Patch
 
     if not orders and not spoken:
