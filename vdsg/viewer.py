@@ -2,8 +2,10 @@
 
 It watches the Referee through `Hooks.on_decision` and never changes a decision: it reads the
 observation, the facts and the record line, and writes to an .rrd file. Nothing is spawned and no
-connection is opened — the file sink streams each decision to disk as it is logged, so memory
-stays bounded however long the run. Open the file later with `rerun PATH` on a machine with a display.
+connection is opened. Each decision's rows are kept per entity and sent to the file sink as
+columns every FLUSH_EVERY decisions (and at the end), so memory stays bounded however long the run
+and the SDK is called once per entity per batch, not a dozen times a decision. Open the file later
+with `rerun PATH` on a machine with a display.
 
 What is logged, on two timelines (`decision`, the decision number; `game_time`, the engine's clock):
   frame               the rendered view, JPEG-compressed (when the engine renders one)
