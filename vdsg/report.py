@@ -44,6 +44,8 @@ def _save(fig, out: Path) -> Path:
         fig.savefig(out, dpi=DPI)
     except OSError as exc:
         raise RecordError(f"cannot write `{out}`: {exc.strerror or exc}") from None
+    except ValueError as exc:  # matplotlib: a file name whose extension is no image format it writes
+        raise RecordError(f"cannot write `{out}`: {str(exc).splitlines()[0]}") from None
     finally:
         _pyplot().close(fig)
     return out

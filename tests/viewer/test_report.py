@@ -73,3 +73,11 @@ def test_a_missing_source_or_a_bad_record_is_one_line(tmp_path, capsys):
     assert main(["report", str(tmp_path / "r.jsonl")]) == 2
     err = capsys.readouterr().err
     assert "`vdsg-record/1` record" in err and err.count("\n") == 1
+
+
+def test_an_output_that_is_no_image_format_is_one_line(tmp_path, capsys):
+    _, record = fake_run(tmp_path, max_decisions=2)
+    capsys.readouterr()
+    assert main(["report", str(record), "-o", str(tmp_path / "page.txt")]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("vdsg: cannot write `") and err.count("\n") == 1
