@@ -154,11 +154,13 @@ def _draw_receipts(ax, run: RecordedRun, times: Sequence[float]) -> None:
     for row, order in enumerate(orders):
         states = []
         for d in run.decisions:
-            status = next((r.status for r in d.receipts if r.order == order), None)
-            states.append(status)
-        for status, start, width in _spans(states, times, step):
-            if status is not None:
+            states.append(next(((r.status, r.reason) for r in d.receipts if r.order == order), None))
+        for state, start, width in _spans(states, times, step):
+            if state is not None:
+                status, reason = state
                 ax.broken_barh([(start, width)], (row - 0.35, 0.7), color=STATUS_COLOURS.get(status, "#333333"))
+                if reason:  # why it was not in force, written on its span
+                    ax.text(start, row, f" {_short(reason, 70)}", va="center", ha="left", fontsize=8, clip_on=True)
     at = {d.n: t for d, t in zip(run.decisions, times)}
     # Phrases taken before the first decision are the standing orders above; the ones marked here
     # were spoken during the run.
