@@ -58,6 +58,8 @@ def run(args: argparse.Namespace) -> int:
     for m in maps or [config.map]:
         _preflight(replace(config, map=m))
     _make_dir(out_dir)
+    if args.rerun:
+        _make_dir(Path(args.rerun))
     workers = min(args.workers or os.cpu_count() or 1, len(episodes))
     print(f"bench: {len(episodes)} episodes on {workers} worker(s), records in {out_dir}/", file=sys.stderr, flush=True)
 
