@@ -25,6 +25,8 @@ COMMAND_MODULES: tuple[str, ...] = (
     "keygen",
     "bench",
     "calibrate",
+    "view",
+    "report",
 )
 
 

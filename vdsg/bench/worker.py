@@ -48,6 +48,7 @@ class Episode:
     record_path: str
     map: str | None = None
     sign_key: str | None = None  # a private key file (`bench --sign`): the record is signed, and its audit checks it
+    rerun_path: str | None = None  # where the episode's Rerun recording goes (`bench --rerun`), if anywhere
 
     @property
     def key(self) -> str:
@@ -62,6 +63,14 @@ def play_episode(episode: Episode) -> dict:
     signer = load_signer(episode.sign_key) if episode.sign_key else None
     built = build_run(episode.config, record_path=Path(episode.record_path), console=Console("quiet", io.StringIO()),
                       signer=signer)
+    if episode.rerun_path is not None:
+        from vdsg.viewer import attach_rerun
+
+        try:
+            attach_rerun(built, Path(episode.rerun_path))
+        except BaseException:
+            built.close()
+            raise
     return built.play()
 
 
