@@ -474,6 +474,9 @@ class HeaderLine(Line):
     max_decisions: int | None = json_field(nullable(INTEGER), doc="the decision budget (null: none)")
     config: dict | None = json_field(OBJECT, optional=True, doc="the run's configuration (RunConfig), when built by build_run")
     navigator: dict | None = json_field(OBJECT, optional=True, doc="the navigator's account of the map, when there is one")
+    level_plan: tuple[str, ...] | None = json_field(array(STRING), optional=True,
+                                                    doc="the engine's causal plan to the exit as sentences (the whole"
+                                                        " plan, then one per step), when it makes one")
     doors: Any = json_field(ANY, optional=True, doc="the lane's door protocol, when it has one")
 
 

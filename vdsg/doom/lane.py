@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from vdsg.engines.base import Observation, Pose
@@ -13,7 +15,7 @@ from vdsg.senses.motion import MotionSense
 from vdsg.doom.door_rays import DoorRays
 from vdsg.navigator.grid import key_mask
 from vdsg.doom.mapsource import navigator_from_wad
-from vdsg.navigator.navigator import Navigator, navigator_header
+from vdsg.navigator.navigator import Navigator, level_plan_header, navigator_header
 from vdsg.navigator.steering import NavigatorRouter
 from vdsg.doom.situation import DoomSituation
 
@@ -65,11 +67,14 @@ def doom_lane(cfg, engine) -> Lane:
     nav = None
     if cfg.navigate:
         nav = navigator_from_wad(str(engine.iwad), engine.map_name, [str(p) for p in engine.pwads], engine.skill)
+        nav.watch_decisions = watch_decisions(engine.units, nav.source.slowest_cycle_tics())
     report = DoomSituation(engine.units, ground=GridGround(nav) if nav is not None else None)
     if nav is not None:
         report.set_reachability(lambda pickup_id: pickup_id not in nav.memory.given_up)
     situation = DoomLaneSituation(report, nav)
-    header = {"navigator": None if nav is None else navigator_header(nav, list(nav.exit_check.exits))}
+    header = {"navigator": None if nav is None else doom_navigator_header(nav)}
+    if nav is not None:
+        header["level_plan"] = level_plan_header(nav)
     motion = MotionSense(engine.units, nav)
     senses: list = [motion]
     if cfg.eye:
@@ -82,3 +87,26 @@ def doom_lane(cfg, engine) -> Lane:
         senses.append(EyeSense(engine.units, DoomTeacherAdapter(engine.units, rays), odometer=motion.odometer))
     return Lane(situation=situation, router=NavigatorRouter(nav) if nav else None, escape=motion,
                 senses=tuple(senses), header=header, extras={"navigator": nav})
+
+
+WATCH_SLACK_SECONDS = 3.0  # beyond the slowest door or lift cycle: turning, braking, a door's opening
+
+
+def watch_decisions(units, slowest_cycle_tics: int) -> int:
+    """The no-progress watchdog's window: the map's slowest door or lift cycle (a lift called at
+    the far end of its travel comes within it) plus WATCH_SLACK_SECONDS, in decisions."""
+    tics = slowest_cycle_tics + WATCH_SLACK_SECONDS * units.tics_per_second
+    return int(math.ceil(tics / units.tics_per_decision))
+
+
+def doom_navigator_header(nav: Navigator) -> dict:
+    """The navigator's account of a DOOM map; whether the exit is reachable is the level plan's
+    verdict (keys, switches, lines to cross, lifts and teleporters), not the bare grid's."""
+    account = nav.source.plan_account()
+    fields = navigator_header(nav, list(nav.exit_check.exits))
+    fields["exit_reachable"] = account["reachable"]
+    fields["exit_reachable_only_secret"] = account["reachable"] and account["secret"]
+    fields["exit_reachable_with_map_keys"] = account["reachable"]
+    if not account["reachable"]:
+        fields["exit_missing"] = account["missing"]
+    return fields

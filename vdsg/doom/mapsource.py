@@ -13,6 +13,8 @@ from typing import Iterable, Sequence
 from vdsg.doom.ahead import Ahead, look_ahead
 from vdsg.doom.doors import Features, analyse, key_colour
 from vdsg.doom.grid import DoomGrid, doom_body
+from vdsg.doom.levelplan import precheck
+from vdsg.doom.progress import PlanProgress
 from vdsg.doom.sentences import locked_door_near, way
 from vdsg.doom.targets import exit_targets, key_targets, pickup_target
 from vdsg.doom.use import UseButton
@@ -51,7 +53,10 @@ class DoomMapSource:
         start = doom_map.player_start(1)
         self.spawn = (start.x, start.y)
         self.visit_radius = VISIT_RADIUS_CELLS * self.grid.cell
+        self.level_plan, planner = precheck(doom_map, skill, self.body)
+        self.machinery = planner.machinery
         self.use = UseButton(self.doom_grid, self.features)
+        self.progress = PlanProgress(self.level_plan, self.machinery, self.doom_grid)
 
     @classmethod
     def from_wad(cls, iwad: str, map_name: str, pwads: Sequence[str] = (), skill: int = 3,
@@ -67,6 +72,7 @@ class DoomMapSource:
         """A fresh USE state and the map's own sector heights."""
         self.use = UseButton(self.doom_grid, self.features)
         self.update_heights((s.index, s.floor, s.ceiling) for s in self.map.sectors)
+        self.progress = PlanProgress(self.level_plan, self.machinery, self.doom_grid)
 
     def observe(self, detail, decision: int) -> Observed:
         """The live sector heights of DoomDetail, looked at every HEIGHTS_EVERY decisions."""
@@ -84,6 +90,35 @@ class DoomMapSource:
         return self.doom_grid.update_heights(sector_heights)
 
     # ----- what the plan loop asks -------------------------------------------------------------
+
+    def plan_targets(self, x: float, y: float, keys_held: frozenset[str]) -> list[Target]:
+        """The level plan's pending steps that set off a line (a switch, a line to cross, a
+        teleporter, a wall to shoot), in plan order, after taking in what the pilot did since."""
+        self.progress.observe(x, y, keys_held, self.use.take_pressed_line())
+        self.use.wanted_lines = frozenset(s.step.line for s in self.progress.pending()
+                                          if s.step.kind in ("switch", "push") and s.step.line is not None)
+        return self.progress.targets(x, y)
+
+    def plan_notes(self) -> list[str]:
+        """What happened to the level plan since the last call (steps done or skipped)."""
+        return self.progress.take_notes()
+
+    def plan_progress(self) -> str:
+        return self.progress.progress_words()
+
+    def give_up_step(self, target: Target, why: str) -> None:
+        self.progress.skip(target.payload.index, why)
+
+    def slowest_cycle_tics(self) -> int:
+        """The longest go-and-come-back of any door or lift on the map, in tics (0: none)."""
+        cycles = (self.machinery.cycle_tics(line) for line in self.machinery.mechanisms)
+        return max((c for c in cycles if c is not None), default=0)
+
+    def plan_account(self) -> dict:
+        """The level plan for the record header: reachable, secret, relaxed, missing, sentences."""
+        plan = self.level_plan
+        return {"reachable": plan.reachable, "secret": plan.secret, "relaxed": plan.relaxed,
+                "missing": plan.missing, "sentences": self.progress.sentences()}
 
     def key_name(self, key) -> str:
         """A key colour, or a ViZDoom key class name or editor number, as its colour."""

@@ -20,23 +20,34 @@ class UseButton:
         self.dg, self.features = dg, features
         self._pressed_last = False
         self._pressed_at: dict[int, int] = {}  # line → the height look it was last pressed at
+        self.wanted_lines: frozenset[int] = frozenset()  # switches the level plan wants pressed
+        self.pressed_line: int | None = None  # the line the last press was aimed at
 
     def decide(self, x: float, y: float, angle_deg: float, keys_held: frozenset[str]) -> bool:
-        press = self._worth_using(x, y, angle_deg, keys_held) and not self._pressed_last
+        line = self._worth_using(x, y, angle_deg, keys_held)
+        press = line is not None and not self._pressed_last
         self._pressed_last = press
+        if press:
+            self.pressed_line = line
         return press
 
-    def _worth_using(self, x: float, y: float, angle_deg: float, keys_held) -> bool:
+    def take_pressed_line(self) -> int | None:
+        """The line of the last press since the previous call (None: none), once."""
+        line, self.pressed_line = self.pressed_line, None
+        return line
+
+    def _worth_using(self, x: float, y: float, angle_deg: float, keys_held) -> int | None:
+        """The line worth pressing USE on now, None when there is none."""
         dg, features = self.dg, self.features
         hit = use_target(dg.map, dg.segments, x, y, angle_deg, dg.body.use_range, dg.floors,
                          dg.ceilings)
         if hit is None or not hit.from_front:
-            return False
+            return None
         if hit.special in EXITS and EXITS[hit.special][0] == "switch":
-            return True
+            return hit.line
         if self._pressed_at.get(hit.line, -1) >= dg.height_looks:
-            return False
-        wanted = False
+            return None
+        wanted = hit.line in self.wanted_lines and hit.line not in features.line_doors
         for sector in features.line_doors.get(hit.line, ()):
             key = features.doors[sector].key
             if key is None or key in keys_held:
@@ -46,4 +57,4 @@ class UseButton:
                 wanted |= dg.lift_waiting_up(sector, features.lifts[sector].high)
         if wanted:
             self._pressed_at[hit.line] = dg.height_looks
-        return wanted
+        return hit.line if wanted else None

@@ -106,3 +106,18 @@ class MapSource(Protocol):
                 ahead: Ahead | None) -> bool:
         """Press USE this decision; `ahead` is None when there is nowhere to go."""
 
+    def plan_targets(self, x: float, y: float, keys_held: frozenset[str]) -> list[Target]:
+        """The engine's level plan's pending steps as route targets, in plan order (a switch to
+        press, a line to cross), after taking in the pilot at (x, y); [] without such a plan."""
+
+    def plan_notes(self) -> list[str]:
+        """What happened to the level plan since the last call (steps done or skipped)."""
+
+    def plan_progress(self) -> str:
+        """The progress along the level plan in words ('' without a plan)."""
+
+    def give_up_step(self, target: Target, why: str) -> None:
+        """Skip the plan step `target` (one of `plan_targets`) until the plan moves on."""
+
+    def plan_account(self) -> dict | None:
+        """The level plan for the record header (None: the engine makes none)."""

@@ -17,12 +17,16 @@ import numpy as np
 from vdsg.navigator.coverage import Coverage
 from vdsg.navigator.explore import Explorer
 from vdsg.navigator.geometry import angle_difference_deg
-from vdsg.navigator.grid import Cell
+from vdsg.navigator.grid import STRAIGHT_COST, Cell
 from vdsg.navigator.mapsource import MapSource
 from vdsg.navigator.pickups import GiveUp, GiveUpMemory, Pickup
 from vdsg.navigator.route import Choice, Router, Target, choose, cost_to_length, keys_the_exit_needs
 from vdsg.navigator.sentences import describe
 
+# The no-progress watchdog: a target whose route has not shortened by a cell within the window
+# (decisions; the runtime sets it from the engine's units and the map's slowest machinery) is given
+# up on: a plan step is skipped, a route's next cell is learned blocked, exploration chooses anew.
+DEFAULT_WATCH_DECISIONS = 70
 HORIZON_CELLS = 48  # path cells extracted per decision (beyond any straight line on either engine's grid)
 
 
@@ -31,7 +35,8 @@ class Plan:
     """One decision's answer.
 
     waypoint: (x, y) to steer for, in a straight walkable line from the pose; None: nowhere to go.
-    target_kind: "pickup", "exit", "key", "unvisited", "coverage", "door", "lift" or "none"
+    target_kind: "pickup", "exit", "key", "step" (of the level plan), "unvisited", "coverage",
+      "door", "lift" or "none"
       ("door"/"lift": the route's next step is opening a door or calling/boarding/riding a lift).
     reason: the sentence for the console (notes first, e.g. "picked up the blue key; ...").
     use_now: press USE this decision (the map source decides: facing a door, a switch in range);
@@ -88,6 +93,7 @@ class Navigator:
         self.body = source.body
         self.grid = source.grid
         self.router = Router(self.grid)
+        self.watch_decisions = DEFAULT_WATCH_DECISIONS
         self.exit_check = self._check_exits()
         self.reset()
 
@@ -102,6 +108,9 @@ class Navigator:
         self.memory = GiveUpMemory(beside_distance=self.body.radius * 2 + self.body.pickup_reach)
         self._last_path: list[int] = []
         self._last_start: int | None = None
+        self._steps: list[Target] = []
+        self._watch: tuple[Hashable, float, int] | None = None  # (target key, best distance, since)
+        self.watchdog_fired = 0
         if self.grid.learned.any():
             self.grid.learned[:] = False
             self.grid.touch()
@@ -170,6 +179,8 @@ class Navigator:
         self.decision += 1
         notes = [f"picked up the {c} key" for c in self._new_keys]
         self._new_keys = []
+        self._steps = self.source.plan_targets(x, y, self.keys_held)
+        notes += self.source.plan_notes()
         keys = self.source.key_bits(self.keys_held_set)
         angle = self.source.heading(angle_deg)
         starts = self._start_cells(x, y, keys)
@@ -192,11 +203,43 @@ class Navigator:
                 break
             given_up.append(gave)
             start, choice = self._choose_from(starts, keys, wanted, given_up)
+        if choice is not None and self._no_progress(choice, start, notes):
+            start, choice = self._choose_from(starts, keys, wanted, given_up)
         self._last_start = start
         notes += [g.reason for g in given_up]
         if choice is None:
             return self._nowhere(x, y, angle, notes, "nowhere left to go", given_up)
         return self._plan_along(choice, start, x, y, angle, keys, notes, given_up)
+
+    def _no_progress(self, choice: Choice, start: int, notes: list[str]) -> bool:
+        """The watchdog: True (after giving the target up, with a note why) when the route to the
+        chosen target has not shortened by a cell within `watch_decisions` decisions."""
+        target = choice.target
+        distance = float(choice.route.cost(start))
+        watch, key = self._watch, (target.key, int(target.cells[0]) if target.cells.size else -1)
+        if watch is None or watch[0] != key or distance < watch[1] - STRAIGHT_COST:
+            self._watch = (key, distance, self.decision)
+            return False
+        if self.decision - watch[2] < self.watch_decisions:
+            return False
+        self._watch = None
+        self.watchdog_fired += 1
+        why = f"no progress toward {target.label} in {self.watch_decisions} decisions"
+        if target.kind == "step":
+            self.source.give_up_step(target, why)
+            self._steps = [t for t in self._steps if t.key != target.key]
+            notes.append(f"{why}: trying another step of the plan")
+        elif target.kind in ("unvisited", "coverage"):
+            self.coverage.visited.reshape(-1)[target.cells] = True  # counted seen: choose another
+            self.explorer.forget()
+            notes.append(f"{why}: exploring elsewhere")
+        else:
+            blocked = self.learn_blocked_ahead(1)
+            notes.append(f"{why}: the route's next cell learned blocked" if blocked else
+                         f"{why}: routing afresh")
+            self.explorer.forget()
+            return bool(blocked)
+        return True
 
     def _choose_from(self, starts: list[int], keys: int, wanted, given_up: list[GiveUp]):
         """The first start cell (the pilot's own first) from which some target is routable, and
@@ -219,7 +262,7 @@ class Navigator:
             for name in keys_the_exit_needs(self.router, start, keys, exits, available):
                 needed.append(source.key_targets[name])
         return choose(self.router, start, keys, pickups, exits, needed,
-                      lambda: self.explorer.choose(start, keys, self.decision))
+                      lambda: self.explorer.choose(start, keys, self.decision), self._steps)
 
     def _plan_along(self, choice: Choice, start: int, x, y, angle, keys, notes, given_up) -> Plan:
         source = self.source
@@ -242,6 +285,9 @@ class Navigator:
         locked = source.locked_door_near(x, y, keys)
         if locked:
             reason = f"{locked}; {reason}"
+        progress = source.plan_progress()
+        if progress and target.kind in ("step", "key", "exit"):
+            reason = f"{reason} ({progress})"
         use = source.use_now(x, y, angle, self.keys_held, ahead)
         return self._make_plan(ahead.waypoint, kind, reason, use, ahead.wait, distance, x, y,
                                angle, target, path, start, notes, given_up)
@@ -315,3 +361,9 @@ def navigator_header(nav: Navigator, exits: list, **engine_fields) -> dict:
         "exit_reachable_without_keys": check.reachable_without_keys,
         "exit_reachable_with_map_keys": check.reachable_with_map_keys,
     }
+
+
+def level_plan_header(nav: Navigator) -> list[str] | None:
+    """The level plan as sentences for the record header (None: the engine makes no plan)."""
+    account = nav.source.plan_account()
+    return None if account is None else list(account["sentences"])

@@ -34,7 +34,7 @@ CACHE_SIZE = 24
 class Target:
     """Where a route goes. `key` names it for the cache; `cells` are flat goal cells."""
 
-    kind: str  # "pickup", "exit", "key", "unvisited", "coverage"
+    kind: str  # "pickup", "exit", "key", "step" (of a level plan), "unvisited", "coverage"
     key: Hashable
     cells: np.ndarray
     label: str  # words for the console: "the exit switch", "the blue key", "the Shotgun"
@@ -210,9 +210,12 @@ def keys_the_exit_needs(router: Router, start: int, held: int, exits: Sequence[T
 
 def choose(router: Router, start: int, keys: int, pickups: Sequence[Target],
            exits: Sequence[Target], needed_keys: Sequence[Target],
-           explore: Callable[[], Choice | None]) -> tuple[Choice | None, list[Target]]:
+           explore: Callable[[], Choice | None],
+           plan_steps: Sequence[Target] = ()) -> tuple[Choice | None, list[Target]]:
     """The target priority: the first routable wanted pickup (in the runtime's nearest-first
-    order), else an exit, else the nearest routable key the exit needs, else `explore()`.
+    order), else an exit, else the nearest routable key the exit needs, else the first routable
+    step of the engine's level plan (in plan order: a switch to press, a line to cross), else
+    `explore()`.
 
     Returns the choice (None: nowhere to go) and the pickups found unroutable on the way.
     """
@@ -233,4 +236,8 @@ def choose(router: Router, start: int, keys: int, pickups: Sequence[Target],
             best = Choice(target, route)
     if best is not None:
         return best, unroutable
+    for target in plan_steps:
+        route = router.route(target, start, keys)
+        if route is not None:
+            return Choice(target, route), unroutable
     return explore(), unroutable

@@ -24,6 +24,6 @@ def describe(target: Target, ahead: Ahead, way: tuple[str, str] | None, distance
         return "unvisited", f"exploring: nearest unvisited area {distance_m:.0f} m {where}"
     if target.kind == "coverage":
         return "coverage", f"coverage lap {lap}: nearest unvisited area {distance_m:.0f} m {where}"
-    if ahead.mode == "arrive" and target.kind == "exit":
+    if ahead.mode == "arrive" and target.kind in ("exit", "step"):
         return "exit", f"at {goal}: using it"
     return target.kind, f"to {goal}, {distance_m:.0f} m {where}"

@@ -126,6 +126,23 @@ class WolfMapSource:
             self.door_decisions += 1
         return self.use.decide(self.tiles, self.doors, self._tile_at(x, y), angle_deg, route_door).press
 
+    # Wolfenstein's maps have no machinery beyond doors, keys and push-walls: no level plan.
+
+    def plan_targets(self, x: float, y: float, keys_held: frozenset[str]) -> list[Target]:
+        return []
+
+    def plan_notes(self) -> list[str]:
+        return []
+
+    def plan_progress(self) -> str:
+        return ""
+
+    def give_up_step(self, target: Target, why: str) -> None:
+        raise ValueError("a Wolfenstein map has no level plan to give up a step of")
+
+    def plan_account(self) -> dict | None:
+        return None
+
 
 def wolf_navigator(detail: WolfDetail, units: Units) -> Navigator:
     """The navigator of the level `detail` reports, for a body in the engine's `units`; the

@@ -1,0 +1,114 @@
+"""The level plan in the navigator's loop, on small built maps: the pilot pursues the plan's next
+step when the exit is not routable (a keyed door's key, a remote switch, a lift's switch, a line
+to cross, a teleporter), sees each step done, and the watchdog gives up a step that never pays."""
+
+from __future__ import annotations
+
+from vdsg.doom.mapsource import DoomMapSource
+from vdsg.navigator.navigator import Navigator
+from tests.navigator.synthetic import Room, Special, build_map
+
+EXIT_SWITCH = 11
+
+
+def _navigator(rooms, specials, things=(), start=(64, 64)) -> Navigator:
+    return Navigator(DoomMapSource(build_map(rooms, tuple(specials), things, start=start)))
+
+
+def _door_between(tag=0, special_on_faces=None):
+    rooms = [Room(0, 0, 256, 256), Room(256, 96, 272, 160, ceiling=0, tag=tag), Room(272, 0, 528, 256)]
+    specials = [Special(528, 112, 528, 144, EXIT_SWITCH, front=2)]
+    if special_on_faces:
+        specials += [Special(256, 96, 256, 160, special_on_faces, front=0),
+                     Special(272, 96, 272, 160, special_on_faces, front=2)]
+    return rooms, specials
+
+
+def _at_step(nav: Navigator, step_index: int = 0):
+    step = nav.source.level_plan.steps[step_index]
+    (x, y), facing = step.stand[0], step.facing_deg
+    return x, y, facing if facing is not None else 0.0
+
+
+def test_the_header_carries_the_plan_as_sentences():
+    rooms, specials = _door_between(tag=7)
+    specials.append(Special(0, 96, 0, 160, 103, tag=7, front=0))
+    account = _navigator(rooms, specials).source.plan_account()
+    assert account["reachable"] and account["sentences"][0].startswith("to the exit: the switch")
+    assert account["sentences"][1].startswith("step 1: switch: the switch that opens a door")
+
+
+def test_a_remote_switch_is_walked_to_pressed_and_seen_done():
+    rooms, specials = _door_between(tag=7)
+    specials.append(Special(0, 96, 0, 160, 103, tag=7, front=0))
+    nav = _navigator(rooms, specials)
+    first = nav.plan(128, 128, 0.0)
+    assert first.target_kind == "step" and "switch that opens a door" in first.reason
+    assert "0 of 2 steps done" in first.reason
+    x, y, facing = _at_step(nav)
+    plans = [nav.plan(x, y, facing) for _ in range(2)]
+    assert [p.use_now for p in plans] == [True, False]  # pressed once, released the next decision
+    assert any("plan step 1 done" in n and "pressed" in n for n in plans[1].notes)
+    nav.source.update_heights([(1, 0.0, 128.0)])  # the door opened
+    assert nav.plan(x, y, facing).target_kind == "exit"
+
+
+def test_a_keyed_door_sends_the_pilot_for_its_key():
+    rooms, specials = _door_between(special_on_faces=26)
+    nav = _navigator(rooms, specials, things=((5, 200, 200),))
+    assert nav.plan(64, 64, 0.0).target_kind == "key"
+    nav.key_taken("blue")
+    plan = nav.plan(200, 200, 0.0)
+    assert plan.target_kind in ("exit", "door") and any("plan step 1 done" in n or "blue key" in n
+                                                        for n in plan.notes)
+
+
+def _lift_map():
+    rooms = [Room(0, 0, 256, 256, ceiling=256), Room(256, 64, 320, 192, floor=96, ceiling=256, tag=5),
+             Room(320, 0, 576, 256, floor=96, ceiling=256)]
+    specials = [Special(0, 96, 0, 160, 62, tag=5, front=0),
+                Special(576, 112, 576, 144, EXIT_SWITCH, front=2)]
+    return rooms, specials
+
+
+def test_a_lift_switch_is_pressed_and_the_lowered_lift_counts_as_done():
+    nav = _navigator(*_lift_map())
+    nav.plan(128, 128, 0.0)
+    x, y, facing = _at_step(nav)
+    assert nav.plan(x, y, facing).use_now  # the plan wants the lift's switch pressed
+    nav.source.update_heights([(1, 0.0, 256.0)])  # the lift came down
+    assert any("plan step 1 done" in n for n in nav.plan(x, y, facing).notes)
+
+
+def test_the_watchdog_gives_up_a_lift_that_never_comes():
+    nav = _navigator(*_lift_map())
+    nav.watch_decisions = 10
+    notes = []
+    for _ in range(nav.watch_decisions + 3):  # the pilot waits at the lift; its heights never change
+        notes += nav.plan(240, 128, 0.0).notes
+    assert nav.watchdog_fired >= 1
+    assert any(f"no progress toward the exit switch in {nav.watch_decisions} decisions" in n for n in notes)
+
+
+def test_a_walk_over_line_is_crossed_and_seen_done():
+    rooms, specials = _door_between(tag=4)
+    rooms.append(Room(0, 256, 256, 512))
+    specials.append(Special(0, 256, 256, 256, 2, tag=4, front=0))
+    nav = _navigator(rooms, specials)
+    plan = nav.plan(128, 200, 90.0)
+    assert plan.target_kind == "step" and "line to cross" in plan.reason
+    assert all(p[1] > 256 for p in [nav.grid.centre(int(c)) for c in nav._steps[0].cells])
+    crossed = nav.plan(128, 300, 90.0)
+    assert any("plan step 1 done" in n and "crossed" in n for n in crossed.notes)
+
+
+def test_a_teleporter_is_taken_and_the_exit_routed_from_its_far_side():
+    rooms = [Room(0, 0, 256, 256), Room(256, 96, 320, 160), Room(600, 0, 856, 256, tag=3)]
+    specials = [Special(256, 96, 256, 160, 97, tag=3, front=0),
+                Special(856, 112, 856, 144, EXIT_SWITCH, front=2)]
+    nav = _navigator(rooms, specials, things=((14, 700, 128),))
+    plan = nav.plan(64, 64, 0.0)
+    assert plan.target_kind == "step" and "teleporter" in plan.reason
+    landed = nav.plan(700, 128, 0.0)
+    assert any("plan step 1 done" in n for n in landed.notes)
+    assert landed.target_kind == "exit"

@@ -1,0 +1,196 @@
+"""The causal plan in the loop: which step of the level plan comes next, and which are done.
+
+The level plan (vdsg/doom/levelplan.py) is made once per map at the episode's start. Each
+decision this tracker is told the pilot's position and the live sector heights, and marks a step
+done when what it was for has happened:
+
+- a key: the key is held;
+- a switch or a door to push: USE was pressed facing its line, or a sector it moves has left
+  its starting heights (read with `Machinery.state_of`);
+- a line to cross, a teleporter: the pilot's centre crossed the line between two decisions (a
+  teleporter: or the pilot stands in its destination sector), or a sector it moves has moved;
+- a wall to shoot: a sector it moves has moved.
+
+The pending steps become route targets (where to stand, what to look at), in plan order; the
+navigator pursues the first it can route to when the exit itself is not routable. A step the
+navigator gave up on (its no-progress watchdog) is skipped until the plan is replanned, which
+happens whenever a step is done.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from vdsg.doom.grid import DoomGrid
+from vdsg.doom.levelplan import Plan, Step
+from vdsg.doom.machinery import Machinery
+from vdsg.navigator.route import Target
+
+ACTING_KINDS = ("switch", "push", "walk", "gun", "teleport")  # the steps that set off a line
+
+
+@dataclass
+class StepState:
+    step: Step
+    index: int
+    done: bool = False
+    how: str = ""  # why it counts as done, in words
+    skipped: bool = False  # given up on since the last replan
+
+
+class PlanProgress:
+    """One episode's progress along one level plan."""
+
+    def __init__(self, plan: Plan, machinery: Machinery, dg: DoomGrid) -> None:
+        self.plan, self.machinery, self.dg = plan, machinery, dg
+        self.states = [StepState(s, i) for i, s in enumerate(plan.steps)]
+        self._start = {s.index: (float(s.floor), float(s.ceiling)) for s in dg.map.sectors}
+        self._last: tuple[float, float] | None = None
+        self.notes: list[str] = []  # what happened since the last `take_notes`
+        self._targets: dict[tuple[int, int], Target] = {}
+
+    # ----- the plan's words --------------------------------------------------------------------
+
+    def sentences(self) -> list[str]:
+        """The plan as sentences for the record header: the whole plan first, then one per step."""
+        out = [self.plan.sentence()]
+        out += [f"step {s.index + 1}: {s.step.kind}: {s.step.words}" for s in self.states]
+        return out
+
+    def progress_words(self) -> str:
+        """'step 2 of 5 (the switch that lowers a lift, in ...)'; '' without a plan."""
+        if not self.plan.reachable or not self.states:
+            return ""
+        pending = self.pending()
+        done = sum(s.done for s in self.states)
+        if not pending:
+            return f"plan: all {len(self.states)} steps done"
+        return f"plan: {done} of {len(self.states)} steps done, next {pending[0].step.words}"
+
+    def take_notes(self) -> list[str]:
+        notes, self.notes = self.notes, []
+        return notes
+
+    # ----- what the episode tells it -----------------------------------------------------------
+
+    def observe(self, x: float, y: float, keys_held: frozenset[str], pressed_line: int | None) -> None:
+        """The pilot at (x, y) holding `keys_held`; `pressed_line`: the line USE was last pressed
+        on since the previous call (None: no press)."""
+        last, self._last = self._last, (x, y)
+        for state in self.states:
+            if state.done:
+                continue
+            how = self._done_how(state.step, last, (x, y), keys_held, pressed_line)
+            if how:
+                state.done, state.how = True, how
+                self.notes.append(f"plan step {state.index + 1} done: {state.step.words} ({how})")
+                for other in self.states:  # a step done: replan, skipped steps are tried again
+                    other.skipped = False
+
+    def _done_how(self, step: Step, last, now, keys_held, pressed_line) -> str:
+        if step.kind == "key":
+            return "taken" if step.key in keys_held else ""
+        if step.kind not in ACTING_KINDS:
+            return ""
+        if self._moved(step.sectors):
+            return "its sector moved"
+        if step.kind in ("switch", "push") and pressed_line is not None and pressed_line == step.line:
+            return "pressed"
+        if step.kind in ("walk", "teleport") and step.line is not None and last is not None:
+            line = self.dg.map.linedefs[step.line]
+            if _crosses(last, now, line.v1, line.v2):
+                return "crossed"
+        if step.kind == "teleport" and step.line is not None:
+            mech = self.machinery.mechanisms.get(step.line)
+            if mech is not None and mech.destination is not None:
+                here = self.dg.sector_at(*now)
+                if here is not None and here == mech.destination.sector:
+                    return "teleported"
+        return ""
+
+    def _moved(self, sectors) -> bool:
+        """Whether any of `sectors` is in another state of its machinery than at the map's start."""
+        for sector in sectors:
+            live = self.machinery.state_of(sector, float(self.dg.floors[sector]),
+                                           float(self.dg.ceilings[sector]))
+            if live != self.machinery.state_of(sector, *self._start[sector]):
+                return True
+        return False
+
+    # ----- what the navigator asks -------------------------------------------------------------
+
+    def pending(self) -> list[StepState]:
+        return [s for s in self.states if not s.done and s.step.kind != "exit"]
+
+    def skip(self, index: int, why: str) -> None:
+        for state in self.states:
+            if state.index == index and not state.skipped:
+                state.skipped = True
+                self.notes.append(f"plan step {index + 1} skipped: {why}")
+
+    def targets(self, x: float, y: float) -> list[Target]:
+        """The route targets of the pending steps that set off a line, in plan order (skipped ones
+        left out); keys are the navigator's own targets."""
+        out = []
+        for state in self.pending():
+            if state.skipped or state.step.kind not in ACTING_KINDS:
+                continue
+            target = self._target(state, x, y)
+            if target is not None and target.cells.size:
+                out.append(target)
+        return out
+
+    def _target(self, state: StepState, x: float, y: float) -> Target | None:
+        step = state.step
+        side = 0
+        if step.kind in ("walk", "teleport") and step.line is not None:
+            line = self.dg.map.linedefs[step.line]
+            side = 1 if _side(line.v1, line.v2, (x, y)) > 0 else -1
+        key = (state.index, side)
+        if key not in self._targets:
+            self._targets[key] = Target("step", ("step", state.index, side), self._cells(step, side),
+                                        step.words, tuple(step.aim),
+                                        aim=tuple(step.aim) if step.kind in ("switch", "push", "gun") else None,
+                                        payload=state)
+        return self._targets[key]
+
+    def _cells(self, step: Step, side: int) -> np.ndarray:
+        grid = self.dg.grid
+        if step.kind in ("walk", "teleport") and step.line is not None:
+            # The free cells just beyond the line from where the pilot is: walking there crosses it.
+            line = self.dg.map.linedefs[step.line]
+            (x1, y1), (x2, y2) = line.v1, line.v2
+            sx, sy = x2 - x1, y2 - y1
+            length = math.hypot(sx, sy) or 1.0
+            gx, gy = np.meshgrid(grid.centres_x(), grid.centres_y())
+            along = ((gx - x1) * sx + (gy - y1) * sy) / length
+            across = ((gx - x1) * sy - (gy - y1) * sx) / length
+            reach = self.dg.body.radius + grid.cell
+            # Beside its length by up to the body's radius: a line cut into pieces (each carrying
+            # the special) can have a piece too near a wall for any free cell to face it.
+            beside = self.dg.body.radius
+            near = ((along >= -beside) & (along <= length + beside) & (np.abs(across) <= reach)
+                    & grid.free)
+            near &= (across * side < 0) if side else True
+            return np.flatnonzero(near.reshape(-1)).astype(np.int64)
+        cells = []
+        for px, py in step.stand:
+            cell = grid.cell_of(px, py)
+            if cell is not None and grid.free.reshape(-1)[grid.flat(cell)]:
+                cells.append(grid.flat(cell))
+        return np.array(sorted(set(cells)), dtype=np.int64)
+
+
+def _side(a, b, p) -> float:
+    return (p[0] - a[0]) * (b[1] - a[1]) - (p[1] - a[1]) * (b[0] - a[0])
+
+
+def _crosses(p0, p1, a, b) -> bool:
+    """Whether the segment p0→p1 crosses the line segment a–b."""
+    d1, d2 = _side(a, b, p0), _side(a, b, p1)
+    d3 = (p1[0] - p0[0]) * (a[1] - p0[1]) - (p1[1] - p0[1]) * (a[0] - p0[0])
+    d4 = (p1[0] - p0[0]) * (b[1] - p0[1]) - (p1[1] - p0[1]) * (b[0] - p0[0])
+    return d1 * d2 < 0 and d3 * d4 < 0
