@@ -97,7 +97,7 @@ class DoomMapSource:
         self.progress.observe(x, y, keys_held, self.use.take_pressed_line())
         self.use.wanted_lines = frozenset(s.step.line for s in self.progress.pending()
                                           if s.step.kind in ("switch", "push") and s.step.line is not None)
-        return self.progress.targets(x, y)
+        return self.progress.targets(x, y, keys_held, self.key_targets.get)
 
     def plan_notes(self) -> list[str]:
         """What happened to the level plan since the last call (steps done or skipped)."""
@@ -107,7 +107,8 @@ class DoomMapSource:
         return self.progress.progress_words()
 
     def give_up_step(self, target: Target, why: str) -> None:
-        self.progress.skip(target.payload.index, why)
+        if target.kind == "step":
+            self.progress.skip(target.payload.index, why)
 
     def slowest_cycle_tics(self) -> int:
         """The longest go-and-come-back of any door or lift on the map, in tics (0: none)."""

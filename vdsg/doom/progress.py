@@ -131,14 +131,21 @@ class PlanProgress:
                 state.skipped = True
                 self.notes.append(f"plan step {index + 1} skipped: {why}")
 
-    def targets(self, x: float, y: float) -> list[Target]:
-        """The route targets of the pending steps that set off a line, in plan order (skipped ones
-        left out); keys are the navigator's own targets."""
+    def targets(self, x: float, y: float, keys_held: frozenset[str], key_target) -> list[Target]:
+        """The route targets of the pending steps, in plan order: a key (`key_target(colour)`, the
+        map source's own target for it), a switch, a door, a line to cross, a teleporter; skipped
+        steps and steps whose key is not held yet are left out."""
         out = []
         for state in self.pending():
-            if state.skipped or state.step.kind not in ACTING_KINDS:
+            step = state.step
+            if state.skipped:
                 continue
-            target = self._target(state, x, y)
+            if step.kind == "key":
+                target = key_target(step.key) if step.key not in keys_held else None
+            elif step.kind not in ACTING_KINDS or (step.key is not None and step.key not in keys_held):
+                continue
+            else:
+                target = self._target(state, x, y)
             if target is not None and target.cells.size:
                 out.append(target)
         return out
