@@ -15,7 +15,8 @@ import time
 
 import vizdoom
 
-from vdsg.doom.levelplan import precheck
+from vdsg.doom.adapter import UNITS
+from vdsg.doom.levelplan import RUN_UNITS_PER_TIC, fitting_time_limit_s, plan_walk_length, precheck
 from vdsg.doom.wad import load_map
 
 FREEDOOM1 = [f"E{e}M{m}" for e in range(1, 5) for m in range(1, 10)]
@@ -33,23 +34,31 @@ def main(argv=None) -> int:
     if args.maps:
         wanted = {m.strip().upper() for m in args.maps.split(",")}
         todo = [(w, m) for w, m in todo if m in wanted]
-    print(f"{'wad':<14}{'map':<7}{'exit':<12}{'steps':>6}{'keys':>18}{'states':>8}{'s':>6}  missing")
+    print(f"{'wad':<14}{'map':<7}{'exit':<12}{'steps':>6}{'keys':>18}{'states':>8}{'s':>6}"
+          f"{'walk m':>8}{'limit s':>8}  missing")
     unreachable = 0
     for wad, name in todo:
         t0 = time.perf_counter()
-        plan, _ = precheck(load_map(os.path.join(folder, wad), name), args.skill)
+        doom_map = load_map(os.path.join(folder, wad), name)
+        plan, planner = precheck(doom_map, args.skill)
         took = time.perf_counter() - t0
+        cycles = [planner.machinery.cycle_tics(line) for line in planner.machinery.mechanisms]
+        slowest = max((c for c in cycles if c is not None), default=0)
+        walk_m = plan_walk_length(plan, planner.start_point) / UNITS.units_per_metre
+        limit = fitting_time_limit_s(plan, planner.start_point, RUN_UNITS_PER_TIC * UNITS.tics_per_decision,
+                                     UNITS.tics_per_decision, UNITS.tics_per_second, slowest)
         status = ("secret" if plan.secret else "reachable") if plan.reachable else "UNREACHABLE"
         status += "*" if plan.relaxed else ""
         unreachable += not plan.reachable
         keys = ",".join(plan.keys_needed) or "-"
         print(f"{wad:<14}{name:<7}{status:<12}{len(plan.steps):>6}{keys:>18}{plan.searched:>8}"
-              f"{took:>6.1f}  {plan.missing}")
+              f"{took:>6.1f}{walk_m:>8.0f}{limit:>8.0f}  {plan.missing}")
         if args.plans:
             print(f"    {plan.sentence()}")
         sys.stdout.flush()
     print(f"{len(todo) - unreachable}/{len(todo)} maps reachable at skill {args.skill}"
-          " (* reachable only on the grid relaxed by half a cell)")
+          " (* reachable only on the grid relaxed by half a cell); walk m: the plan's straight legs;"
+          " limit s: the time limit that fits it (vdsg/doom/levelplan.py fitting_time_limit_s)")
     return 0
 
 

@@ -509,3 +509,37 @@ def _blocked(x0, y0, x1, y1, walls: np.ndarray) -> bool:
     d3 = (x1 - x0) * (ay - y0) - (y1 - y0) * (ax - x0)
     d4 = (x1 - x0) * (by - y0) - (y1 - y0) * (bx - x0)
     return bool(np.any((d1 * d2 < 0) & (d3 * d4 < 0)))
+
+
+# A time limit that fits the map: FIT_FACTOR times what the plan takes at the pilot's running pace
+# (its legs in straight lines between where each step is done, plus one door or lift cycle per
+# step), never less than FIT_FLOOR_S. The factor allows for the route's detours round walls, the
+# fights on the way and the items fetched; the floor is the limit E1M1's runs were measured under.
+FIT_FACTOR = 3.0
+FIT_FLOOR_S = 180.0
+# The player's top running speed, map units per tic: the engine's run thrust (forwardmove 50 × 2048)
+# against its friction (0xE800/0x10000) settles at 50 × 2048 / 65536 / (1 − 0.90625) ≈ 16.7; the
+# odometer measures 66.3 per 4-tic decision in play (docs/measurements.md).
+RUN_UNITS_PER_TIC = 50 * 2048 / 65536 / (1 - 0xE800 / 0x10000)
+
+
+def plan_walk_length(plan: Plan, start: tuple[float, float]) -> float:
+    """Map units along the plan in straight legs: the start, then each step's first stand place."""
+    length, here = 0.0, start
+    for step in plan.steps:
+        there = step.stand[0] if step.stand else step.aim
+        length += math.hypot(there[0] - here[0], there[1] - here[1])
+        here = there
+    return length
+
+
+def fitting_time_limit_s(plan: Plan, start: tuple[float, float], pace_per_decision: float,
+                         tics_per_decision: int, tics_per_second: float, cycle_tics: int) -> float:
+    """The game-time limit (seconds) that fits the plan: FIT_FACTOR × (its walk at the pilot's
+    `pace_per_decision` map units + one `cycle_tics` per step), at least FIT_FLOOR_S. An
+    unreachable exit gets the floor (the plan cannot say how long the way is)."""
+    if not plan.reachable:
+        return FIT_FLOOR_S
+    tics = plan_walk_length(plan, start) / pace_per_decision * tics_per_decision
+    tics += len(plan.steps) * cycle_tics
+    return max(FIT_FLOOR_S, math.ceil(FIT_FACTOR * tics / tics_per_second))

@@ -286,7 +286,7 @@ class Navigator:
         if locked:
             reason = f"{locked}; {reason}"
         progress = source.plan_progress()
-        if progress and target.kind in ("step", "key", "exit"):
+        if progress and target.kind in ("step", "key"):
             reason = f"{reason} ({progress})"
         use = source.use_now(x, y, angle, self.keys_held, ahead)
         return self._make_plan(ahead.waypoint, kind, reason, use, ahead.wait, distance, x, y,
