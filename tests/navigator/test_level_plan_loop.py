@@ -4,7 +4,9 @@ to cross, a teleporter), sees each step done, and the watchdog gives up a step t
 
 from __future__ import annotations
 
+from vdsg.doom.levelplan import Plan, Step
 from vdsg.doom.mapsource import DoomMapSource
+from vdsg.doom.progress import PlanProgress
 from vdsg.navigator.navigator import Navigator
 from tests.navigator.synthetic import Room, Special, build_map
 
@@ -112,3 +114,21 @@ def test_a_teleporter_is_taken_and_the_exit_routed_from_its_far_side():
     landed = nav.plan(700, 128, 0.0)
     assert any("plan step 1 done" in n for n in landed.notes)
     assert landed.target_kind == "exit"
+
+
+def test_a_lift_gone_back_up_before_the_next_step_is_pressed_again():
+    nav = _navigator(*_lift_map())
+    source = nav.source
+    plan = source.level_plan
+    key = Step("key", None, None, "blue", (), ((540.0, 128.0),), None, (540.0, 128.0), 0, "the blue key")
+    longer = Plan(True, False, [plan.steps[0], key, *plan.steps[1:]])
+    source.progress = PlanProgress(longer, source.machinery, source.doom_grid)
+    x, y, facing = _at_step(nav)
+    nav.plan(x, y, facing)
+    source.update_heights([(1, 0.0, 256.0)])  # down
+    notes = nav.plan(x, y, facing).notes
+    source.update_heights([(1, 96.0, 256.0)])  # back up, the key not yet taken
+    notes += nav.plan(x, y, facing).notes
+    assert any("plan step 1 done" in n for n in notes)
+    assert any("plan step 1 again" in n for n in notes)
+    assert not source.progress.states[0].done

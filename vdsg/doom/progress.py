@@ -39,6 +39,7 @@ class StepState:
     done: bool = False
     how: str = ""  # why it counts as done, in words
     skipped: bool = False  # given up on since the last replan
+    seen_moved: bool = False  # its sectors were seen away from their start since it was done
 
 
 class PlanProgress:
@@ -80,15 +81,35 @@ class PlanProgress:
         """The pilot at (x, y) holding `keys_held`; `pressed_line`: the line USE was last pressed
         on since the previous call (None: no press)."""
         last, self._last = self._last, (x, y)
+        self._undo_returned()
         for state in self.states:
             if state.done:
                 continue
             how = self._done_how(state.step, last, (x, y), keys_held, pressed_line)
             if how:
                 state.done, state.how = True, how
+                state.seen_moved = bool(state.step.sectors) and self._moved(state.step.sectors)
                 self.notes.append(f"plan step {state.index + 1} done: {state.step.words} ({how})")
                 for other in self.states:  # a step done: replan, skipped steps are tried again
                     other.skipped = False
+
+    def _undo_returned(self) -> None:
+        """A repeatable line whose door or lift has gone back to its start before the next step
+        was done (the lift came back up before the pilot got on) is to be set off again."""
+        for i, state in enumerate(self.states):
+            step = state.step
+            if not state.done or step.kind not in ACTING_KINDS or step.line is None or not step.sectors:
+                continue
+            mech = self.machinery.mechanisms.get(step.line)
+            if mech is None or not mech.special.repeatable or self.machinery.cycle_tics(step.line) is None:
+                continue
+            later = self.states[i + 1] if i + 1 < len(self.states) else None
+            moved = self._moved(step.sectors)
+            state.seen_moved |= moved
+            if later is not None and not later.done and state.seen_moved and not moved:
+                state.done, state.how, state.seen_moved = False, "", False
+                self.notes.append(f"plan step {state.index + 1} again: its sectors went back before"
+                                  f" step {later.index + 1} was done")
 
     def _done_how(self, step: Step, last, now, keys_held, pressed_line) -> str:
         if step.kind == "key":
