@@ -94,6 +94,9 @@ class Navigator:
         self.grid = source.grid
         self.router = Router(self.grid)
         self.watch_decisions = DEFAULT_WATCH_DECISIONS
+        # While the plan holds position (a lift on its way, a door opening) the window is the
+        # longest such wait can last (the runtime sets it: DOOM, a lift's wait plus one travel).
+        self.wait_decisions = DEFAULT_WATCH_DECISIONS
         self.exit_check = self._check_exits()
         self.reset()
 
@@ -110,6 +113,7 @@ class Navigator:
         self._last_start: int | None = None
         self._steps: list[Target] = []
         self._watch: tuple[Hashable, float, int] | None = None  # (target key, best distance, since)
+        self._waited_since: int | None = None  # the decision the plan began holding position
         self.watchdog_fired = 0
         if self.grid.learned.any():
             self.grid.learned[:] = False
@@ -209,7 +213,12 @@ class Navigator:
         notes += [g.reason for g in given_up]
         if choice is None:
             return self._nowhere(x, y, angle, notes, "nowhere left to go", given_up)
-        return self._plan_along(choice, start, x, y, angle, keys, notes, given_up)
+        plan = self._plan_along(choice, start, x, y, angle, keys, notes, given_up)
+        if not plan.wait:
+            self._waited_since = None
+        elif self._waited_since is None:
+            self._waited_since = self.decision
+        return plan
 
     def _no_progress(self, choice: Choice, start: int, notes: list[str]) -> bool:
         """The watchdog: True (after giving the target up, with a note why) when the route to the
@@ -220,11 +229,16 @@ class Navigator:
         if watch is None or watch[0] != key or distance < watch[1] - STRAIGHT_COST:
             self._watch = (key, distance, self.decision)
             return False
-        if self.decision - watch[2] < self.watch_decisions:
+        waited = self.decision - self._waited_since if self._waited_since is not None else 0
+        window = self.watch_decisions
+        if waited >= self.wait_decisions:
+            window = min(window, waited)
+        if self.decision - watch[2] < window:
             return False
         self._watch = None
+        self._waited_since = None
         self.watchdog_fired += 1
-        why = f"no progress toward {target.label} in {self.watch_decisions} decisions"
+        why = f"no progress toward {target.label} in {self.decision - watch[2]} decisions"
         if target.kind == "step":
             self.source.give_up_step(target, why)
             self._steps = [t for t in self._steps if t.key != target.key]
