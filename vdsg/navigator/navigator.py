@@ -27,6 +27,7 @@ from vdsg.navigator.sentences import describe
 # (decisions; the runtime sets it from the engine's units and the map's slowest machinery) is given
 # up on: a plan step is skipped, a route's next cell is learned blocked, exploration chooses anew.
 DEFAULT_WATCH_DECISIONS = 70
+HOLDING_KINDS = ("door", "lift")  # the route's next step is a door or a lift: the pilot may stand
 HORIZON_CELLS = 48  # path cells extracted per decision (beyond any straight line on either engine's grid)
 
 
@@ -94,7 +95,8 @@ class Navigator:
         self.grid = source.grid
         self.router = Router(self.grid)
         self.watch_decisions = DEFAULT_WATCH_DECISIONS
-        # While the plan holds position (a lift on its way, a door opening) the window is the
+        # While the plan holds position or deals with a door or lift (a lift on its way, riding
+        # it, a door opening) the window is the
         # longest such wait can last (the runtime sets it: DOOM, a lift's wait plus one travel).
         self.wait_decisions = DEFAULT_WATCH_DECISIONS
         self.exit_check = self._check_exits()
@@ -214,7 +216,7 @@ class Navigator:
         if choice is None:
             return self._nowhere(x, y, angle, notes, "nowhere left to go", given_up)
         plan = self._plan_along(choice, start, x, y, angle, keys, notes, given_up)
-        if not plan.wait:
+        if not (plan.wait or plan.target_kind in HOLDING_KINDS):
             self._waited_since = None
         elif self._waited_since is None:
             self._waited_since = self.decision
