@@ -132,12 +132,3 @@ def test_a_lift_gone_back_up_before_the_next_step_is_pressed_again():
     assert any("plan step 1 done" in n for n in notes)
     assert any("plan step 1 again" in n for n in notes)
     assert not source.progress.states[0].done
-
-
-def test_holding_position_for_a_lift_is_given_up_after_the_longest_wait():
-    nav = _navigator(*_lift_map())
-    nav.watch_decisions, nav.wait_decisions = 50, 5
-    plans = [nav.plan(240, 128, 0.0) for _ in range(12)]
-    assert plans[0].target_kind == "lift"  # the lift is away at the top: the plan deals with it
-    fired = [p for p in plans if any("no progress toward" in n for n in p.notes)]
-    assert fired and fired[0].decision <= nav.wait_decisions + 2

@@ -68,7 +68,6 @@ def doom_lane(cfg, engine) -> Lane:
     if cfg.navigate:
         nav = navigator_from_wad(str(engine.iwad), engine.map_name, [str(p) for p in engine.pwads], engine.skill)
         nav.watch_decisions = watch_decisions(engine.units, nav.source.slowest_cycle_tics())
-        nav.wait_decisions = int(math.ceil(nav.source.slowest_wait_tics() / engine.units.tics_per_decision))
     report = DoomSituation(engine.units, ground=GridGround(nav) if nav is not None else None)
     if nav is not None:
         report.set_reachability(lambda pickup_id: pickup_id not in nav.memory.given_up)

@@ -115,17 +115,6 @@ class DoomMapSource:
         cycles = (self.machinery.cycle_tics(line) for line in self.machinery.mechanisms)
         return max((c for c in cycles if c is not None), default=0)
 
-    def slowest_wait_tics(self) -> int:
-        """The longest a pilot holding position for a lift or door can wait, in tics: the wait at
-        the far end plus one travel (0: no such machinery)."""
-        longest = 0
-        for line in self.machinery.mechanisms:
-            cycle = self.machinery.cycle_tics(line)
-            if cycle is not None:
-                wait = self.machinery.mechanisms[line].special.wait
-                longest = max(longest, wait + (cycle - wait + 1) // 2)
-        return longest
-
     def plan_account(self) -> dict:
         """The level plan for the record header: reachable, secret, relaxed, missing, sentences."""
         plan = self.level_plan

@@ -27,7 +27,6 @@ from vdsg.navigator.sentences import describe
 # (decisions; the runtime sets it from the engine's units and the map's slowest machinery) is given
 # up on: a plan step is skipped, a route's next cell is learned blocked, exploration chooses anew.
 DEFAULT_WATCH_DECISIONS = 70
-HOLDING_KINDS = ("door", "lift")  # the route's next step is a door or a lift: the pilot may stand
 HORIZON_CELLS = 48  # path cells extracted per decision (beyond any straight line on either engine's grid)
 
 
@@ -95,10 +94,6 @@ class Navigator:
         self.grid = source.grid
         self.router = Router(self.grid)
         self.watch_decisions = DEFAULT_WATCH_DECISIONS
-        # While the plan holds position or deals with a door or lift (a lift on its way, riding
-        # it, a door opening) the window is the
-        # longest such wait can last (the runtime sets it: DOOM, a lift's wait plus one travel).
-        self.wait_decisions = DEFAULT_WATCH_DECISIONS
         self.exit_check = self._check_exits()
         self.reset()
 
@@ -115,7 +110,6 @@ class Navigator:
         self._last_start: int | None = None
         self._steps: list[Target] = []
         self._watch: tuple[Hashable, float, int] | None = None  # (target key, best distance, since)
-        self._waited_since: int | None = None  # the decision the plan began holding position
         self.watchdog_fired = 0
         if self.grid.learned.any():
             self.grid.learned[:] = False
@@ -215,12 +209,7 @@ class Navigator:
         notes += [g.reason for g in given_up]
         if choice is None:
             return self._nowhere(x, y, angle, notes, "nowhere left to go", given_up)
-        plan = self._plan_along(choice, start, x, y, angle, keys, notes, given_up)
-        if not (plan.wait or plan.target_kind in HOLDING_KINDS):
-            self._waited_since = None
-        elif self._waited_since is None:
-            self._waited_since = self.decision
-        return plan
+        return self._plan_along(choice, start, x, y, angle, keys, notes, given_up)
 
     def _no_progress(self, choice: Choice, start: int, notes: list[str]) -> bool:
         """The watchdog: True (after giving the target up, with a note why) when the route to the
@@ -231,16 +220,11 @@ class Navigator:
         if watch is None or watch[0] != key or distance < watch[1] - STRAIGHT_COST:
             self._watch = (key, distance, self.decision)
             return False
-        waited = self.decision - self._waited_since if self._waited_since is not None else 0
-        window = self.watch_decisions
-        if waited >= self.wait_decisions:
-            window = min(window, waited)
-        if self.decision - watch[2] < window:
+        if self.decision - watch[2] < self.watch_decisions:
             return False
         self._watch = None
-        self._waited_since = None
         self.watchdog_fired += 1
-        why = f"no progress toward {target.label} in {self.decision - watch[2]} decisions"
+        why = f"no progress toward {target.label} in {self.watch_decisions} decisions"
         if target.kind == "step":
             self.source.give_up_step(target, why)
             self._steps = [t for t in self._steps if t.key != target.key]
