@@ -73,7 +73,7 @@ def textmap(doom_map: DoomMap, namespace: str = "zdoom") -> str:
         out += _block("sidedef", [("sector", sector), ("texturemiddle", '"-"')])
     for sector in doom_map.sectors:
         fields = [("heightfloor", int(sector.floor)), ("heightceiling", int(sector.ceiling)),
-                  ("texturefloor", '"FLOOR4_8"'), ("textureceiling", '"CEIL3_5"')]
+                  ("texturefloor", f'"{sector.floor_texture or "FLOOR4_8"}"'), ("textureceiling", '"CEIL3_5"')]
         if sector.special:
             fields.append(("special", sector.special))
         if sector.tag:

@@ -190,7 +190,8 @@ def build_udmf_map(name: str, path: str, text: str) -> DoomMap:
 
     vertices = tuple((reader.number(b, "x"), reader.number(b, "y")) for b in textmap.of("vertex"))
     sectors = tuple(Sector(i, reader.number(b, "heightfloor", 0.0), reader.number(b, "heightceiling", 0.0),
-                           reader.integer(b, "special", 0), reader.integer(b, "id", 0))
+                           reader.integer(b, "special", 0), reader.integer(b, "id", 0),
+                           reader.text(b, "texturefloor", ""))
                     for i, b in enumerate(textmap.of("sector")))
     side_sector = []
     for b in textmap.of("sidedef"):
@@ -283,6 +284,14 @@ class _Reader:
         if value.kind not in ("integer", "float"):
             raise WadError(f"{self.where} is corrupt (`{key}` at line {value.line} is not a number)")
         return float(value.value)
+
+    def text(self, b: Block, key: str, default: Any = _REQUIRED) -> str:
+        value = self._get(b, key, default)
+        if value is None:
+            return default
+        if value.kind != "string":
+            raise WadError(f"{self.where} is corrupt (`{key}` at line {value.line} is not a quoted string)")
+        return str(value.value)
 
     def flag(self, b: Block, key: str) -> bool:
         value = b.fields.get(key)
