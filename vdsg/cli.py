@@ -13,7 +13,7 @@ import sys
 from typing import Sequence
 
 from vdsg import __version__
-from vdsg.errors import VdsgError
+from vdsg.errors import VdsgError, printable
 
 # The order here is the order `vdsg --help` lists them in.
 COMMAND_MODULES: tuple[str, ...] = (
@@ -31,7 +31,7 @@ class _Parser(argparse.ArgumentParser):
     """argparse, but a usage error is one line and exit code 2 (argparse's own code, kept)."""
 
     def error(self, message: str) -> None:  # type: ignore[override]
-        self.exit(2, f"vdsg: {message}\n")
+        self.exit(2, f"vdsg: {printable(message)}\n")
 
 
 def _load_commands() -> list:
@@ -65,7 +65,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         return int(args._run(args) or 0)
     except VdsgError as exc:
-        print(f"vdsg: {exc}", file=sys.stderr)
+        print(f"vdsg: {printable(exc)}", file=sys.stderr)
         return exc.exit_code
     except KeyboardInterrupt:
         print("vdsg: interrupted", file=sys.stderr)

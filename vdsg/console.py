@@ -10,6 +10,7 @@ import json
 import sys
 from typing import Any, Mapping, Sequence, TextIO
 
+from vdsg.errors import printable
 from vdsg.spec import Receipt, Status
 
 
@@ -34,7 +35,7 @@ class Console:
             self.stream.write(json.dumps(event, default=str) + "\n")
         else:
             stamp = "       " if time_s is None else f"{time_s:6.1f}s"
-            self.stream.write(f"{stamp}  {text}\n")
+            self.stream.write(f"{stamp}  {printable(text)}\n")
         self.stream.flush()
 
     def intake(self, time_s: float | None, verdict: str, text: str, detail: str = "") -> None:
@@ -65,7 +66,7 @@ class Console:
         if self.mode == "json":
             self.stream.write(json.dumps({"summary": summary}, default=str) + "\n")
         else:
-            self.stream.write(format_summary(summary) + "\n")
+            self.stream.write(format_summary(summary) + "\n")  # each line through printable
         self.stream.flush()
 
 
@@ -93,4 +94,4 @@ def format_summary(s: Mapping[str, Any]) -> str:
     if s.get("record"):
         head = f" (head SHA-256 {s['record_head']})" if s.get("record_head") else ""
         lines.append(f"record: {s['record']}{head}")
-    return "\n".join(lines)
+    return "\n".join(printable(line) for line in lines)

@@ -37,3 +37,30 @@ class ActorError(VdsgError):
 
 class MemoryFileError(VdsgError):
     """An evidence memory file is missing, corrupt, of another version, or learned with other units."""
+
+
+def printable(text: object) -> str:
+    """`text` with every control character (C0, DEL, C1, line and paragraph separators, bidi
+    controls) and every lone surrogate shown as visible escapes (`\\x1b`, `\\r`, `\\u2028`,
+    `\\udcff`), so nothing printed can move the cursor, retitle the terminal or ring its bell.
+
+    The one function the console, the CLI's error line and the audit's report all print through.
+    """
+    text = str(text)
+    if text.isprintable() and text.isascii():
+        return text
+    return "".join(_escape(ch) for ch in text)
+
+
+def _escape(ch: str) -> str:
+    code = ord(ch)
+    if ch == " " or (ch.isprintable() and not 0xD800 <= code <= 0xDFFF):
+        return ch
+    if ch == "\\":
+        return ch
+    named = {"\n": "\\n", "\r": "\\r", "\t": "\\t"}.get(ch)
+    if named:
+        return named
+    if code < 0x100:
+        return f"\\x{code:02x}"
+    return f"\\u{code:04x}" if code < 0x10000 else f"\\U{code:08x}"

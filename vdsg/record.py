@@ -15,7 +15,6 @@ import hashlib
 import json
 import math
 import os
-import time
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
@@ -58,13 +57,10 @@ def decode_number(x: Any) -> float:
 
 
 def default_path(root: Path = Path("runs")) -> Path:
-    stamp = time.strftime("%Y%m%d-%H%M%S")
-    base = root / stamp
-    suffix = 0
-    while base.exists():
-        suffix += 1
-        base = root / f"{stamp}-{suffix}"
-    return base / "record.jsonl"
+    """`record.jsonl` in a new run folder of its own (vdsg/runs.py: made exclusively, never shared)."""
+    from vdsg.runs import new_run_folder
+
+    return new_run_folder(root) / "record.jsonl"
 
 
 @dataclass

@@ -14,15 +14,18 @@ from vdsg.actors.baseline import RandomActor
 from vdsg.actors.rules import RuleActor
 from vdsg.actuator import Actuator
 from vdsg.console import Console
-from vdsg.engines.base import Engine
+from vdsg.engines.base import Engine, Units
 from vdsg.errors import EngineError
-from vdsg.intake import StandingOrders
+from vdsg.intake import Arsenal, StandingOrders
 from vdsg.record import RecordWriter
 from vdsg.referee import Referee, StageTimer
 
 ENGINES = ("doom", "wolf")  # the games (`vdsg play --engine`)
 BUILDABLE_ENGINES = (*ENGINES, "fake")  # and the scripted fake engine, for tests, examples and the API
 ACTORS = ("rules", "random")
+# The longest game-time limit a run takes: a day of game time. Longer is a typo (1e20), and a limit
+# an engine multiplies into tics must stay a whole number it can hold.
+TIMEOUT_MAX_S = 86_400.0
 
 
 @dataclass
@@ -72,6 +75,53 @@ class Run:
         self.engine.close()
         if self.record is not None:
             self.record.close()
+
+
+def engine_units(engine: str) -> Units:
+    """The Units an engine declares, without starting it (for checks made before a run)."""
+    if engine == "doom":
+        from vdsg.doom.adapter import UNITS as doom_units
+
+        return doom_units
+    if engine == "wolf":
+        from vdsg.wolf.engine import UNITS as wolf_units
+
+        return wolf_units
+    if engine == "fake":
+        from vdsg.engines.fake import FAKE_UNITS
+
+        return FAKE_UNITS
+    raise EngineError(f"engine `{engine}` is not one of {', '.join(BUILDABLE_ENGINES)}")
+
+
+def timeout_bounds(engine: str) -> tuple[float, float]:
+    """The game-time limits a run of `engine` accepts, in seconds: one decision up to a day."""
+    return engine_units(engine).seconds_per_decision, TIMEOUT_MAX_S
+
+
+ENGINE_TITLES = {"doom": "DOOM", "wolf": "Wolfenstein 3D", "fake": "the fake engine"}
+
+
+def arsenal_of(engine: str) -> Arsenal:
+    """What intake needs to refuse an order naming a weapon `engine` lacks."""
+    return Arsenal(ENGINE_TITLES.get(engine, engine), engine_arsenal(engine))
+
+
+def engine_arsenal(engine: str) -> frozenset:
+    """The spec weapons `engine` has, so orders naming another engine's weapon are refused at intake."""
+    if engine == "doom":
+        from vdsg.doom.situation import SLOT_WEAPONS
+
+        return frozenset(w for slot in SLOT_WEAPONS.values() for w in slot)
+    if engine == "wolf":
+        from vdsg.wolf.engine.detail import WOLF_WEAPONS
+
+        return frozenset(WOLF_WEAPONS)
+    if engine == "fake":
+        from vdsg.engines.fake import FAKE_WEAPONS
+
+        return FAKE_WEAPONS
+    raise EngineError(f"engine `{engine}` is not one of {', '.join(BUILDABLE_ENGINES)}")
 
 
 def build_engine(cfg: RunConfig) -> Engine:
@@ -133,7 +183,8 @@ def build_run(cfg: RunConfig, *, record_path: Path | None = None, console: Conso
     config = cfg.to_json()
     config["actor"] = getattr(chosen, "name", type(chosen).__name__)
     referee = Referee(
-        engine, lane.situation, chosen, Actuator(engine.units, lane.router, lane.escape), StandingOrders(),
+        engine, lane.situation, chosen, Actuator(engine.units, lane.router, lane.escape),
+        StandingOrders(arsenal=arsenal_of(cfg.engine)),
         record=record, console=console, senses=lane.senses, header={"config": config, **lane.header},
         hooks=lane.hooks, timer=timer,
     )

@@ -22,9 +22,10 @@ from vdsg.bench.table import ENGINE_FAILED, format_summary, format_table, progre
 from vdsg.commands.play import add_engine_arguments, config_from
 from vdsg.console import Console
 from vdsg.engines.base import Outcome
-from vdsg.errors import VdsgError
+from vdsg.errors import VdsgError, printable
 from vdsg.intake import preflight_orders
-from vdsg.session import RunConfig, build_run
+from vdsg.runs import new_run_folder
+from vdsg.session import RunConfig, arsenal_of, build_run
 
 NAME = "bench"
 HELP = "play many seeds (and maps) in parallel; audit every record; a table of outcomes, deaths and a summary"
@@ -39,31 +40,35 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--seeds", type=int, default=10, metavar="N", help="how many episodes (default 10)")
     parser.add_argument("--seed-base", type=int, default=1, metavar="S", help="the first seed; seeds are S..S+N-1 (default 1)")
     parser.add_argument("--workers", type=int, metavar="N", help="worker processes (default: one per core)")
-    parser.add_argument("--out", metavar="DIR", help="where the records go (default runs/bench-<timestamp>/)")
+    parser.add_argument("--out", metavar="DIR", help="where the records go (default a new folder runs/bench-<timestamp>-<pid>-<random>/)")
     parser.add_argument("--json", action="store_true", help="print one JSON object with a row per episode and the summary")
 
 
 def run(args: argparse.Namespace) -> int:
     _check_arguments(args)
     config = config_from(args, seed=args.seed_base)
-    preflight_orders(config.orders)
-    out_dir = _out_dir(args.out)
+    preflight_orders(config.orders, arsenal_of(config.engine))
     seeds = list(range(args.seed_base, args.seed_base + args.seeds))
     maps = list(dict.fromkeys(args.maps)) if args.maps else None
-    episodes = episodes_for(config, seeds, out_dir, maps)
-    _refuse_existing(episodes, out_dir)
+    if args.out is not None:
+        out_dir = Path(args.out)
+        _refuse_existing(episodes_for(config, seeds, out_dir, maps), out_dir)
     for m in maps or [config.map]:
         _preflight(replace(config, map=m))
-    _make_dir(out_dir)
+    if args.out is not None:
+        _make_dir(out_dir)
+    else:
+        out_dir = new_run_folder(prefix="bench-")  # made exclusively: never shared with another bench
+    episodes = episodes_for(config, seeds, out_dir, maps)
     workers = min(args.workers or os.cpu_count() or 1, len(episodes))
-    print(f"bench: {len(episodes)} episodes on {workers} worker(s), records in {out_dir}/", file=sys.stderr, flush=True)
+    print(printable(f"bench: {len(episodes)} episodes on {workers} worker(s), records in {out_dir}/"), file=sys.stderr, flush=True)
 
     done = 0
 
     def progress(row) -> None:
         nonlocal done
         done += 1
-        print(progress_line(done, len(episodes), row), file=sys.stderr, flush=True)
+        print(printable(progress_line(done, len(episodes), row)), file=sys.stderr, flush=True)
 
     started = time.perf_counter()
     result = run_bench(episodes, workers=workers, on_row=progress)
@@ -78,10 +83,9 @@ def run(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(report))
     else:
-        print(format_table(result.rows))
-        print()
-        print(format_summary(summary))
-        print(f"records: {out_dir}/ (table and summary as JSON: {out_dir / 'bench.json'})")
+        for line in format_table(result.rows).splitlines() + [""] + format_summary(summary).splitlines():
+            print(printable(line))
+        print(printable(f"records: {out_dir}/ (table and summary as JSON: {out_dir / 'bench.json'})"))
     return _exit_code(result.rows, result.interrupted, result.requested)
 
 
@@ -94,6 +98,8 @@ def _check_arguments(args: argparse.Namespace) -> None:
         raise VdsgError(f"--workers must be at least 1, not `{args.workers}`")
     if args.maps and args.map is not None:
         raise VdsgError("give either --map or --maps, not both")
+    if args.maps and not all(m.strip() for m in args.maps):
+        raise VdsgError("--maps must name maps, not an empty string")
 
 
 def _preflight(config: RunConfig) -> None:
@@ -101,17 +107,6 @@ def _preflight(config: RunConfig) -> None:
     not the same failure in every worker."""
     built = build_run(config, record_path=None, console=Console("quiet", io.StringIO()))
     built.close()
-
-
-def _out_dir(out: str | None) -> Path:
-    if out is not None:
-        return Path(out)
-    stamp = time.strftime("%Y%m%d-%H%M%S")
-    base, suffix = Path("runs") / f"bench-{stamp}", 0
-    while base.exists():
-        suffix += 1
-        base = Path("runs") / f"bench-{stamp}-{suffix}"
-    return base
 
 
 def _refuse_existing(episodes, out_dir: Path) -> None:
@@ -131,7 +126,7 @@ def _save(path: Path, report: dict) -> None:
     try:
         path.write_text(json.dumps(report, indent=1) + "\n")
     except OSError as exc:
-        print(f"vdsg: could not save `{path}`: {exc.strerror or exc}", file=sys.stderr)
+        print(printable(f"vdsg: could not save `{path}`: {exc.strerror or exc}"), file=sys.stderr)
 
 
 def _exit_code(rows, interrupted: bool, requested: int) -> int:

@@ -13,8 +13,9 @@ from vdsg.console import Console
 from vdsg.engines.base import Outcome
 from vdsg.errors import RecordError, VdsgError
 from vdsg.intake import preflight_orders
-from vdsg.record import default_path
-from vdsg.session import ACTORS, ENGINES, RunConfig, build_run
+from vdsg.display import require_display
+from vdsg.runs import check_new_file, new_run_folder
+from vdsg.session import ACTORS, ENGINES, RunConfig, arsenal_of, build_run, timeout_bounds
 
 NAME = "play"
 HELP = "play one episode with standing orders; speak in sentences; write an auditable record"
@@ -39,7 +40,8 @@ def add_engine_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--data", metavar="DIR", help="Wolfenstein: a folder with your own MAPHEAD/GAMEMAPS/VSWAP")
     parser.add_argument("--actor", choices=ACTORS, default="rules", help="who proposes goals (default: the rule policy)")
     parser.add_argument("--order", action="append", default=[], metavar="TEXT", help="a standing order, e.g. 'hold fire' (repeatable)")
-    parser.add_argument("--timeout", type=float, default=180.0, metavar="SECONDS", help="game-time limit (default 180)")
+    parser.add_argument("--timeout", type=float, default=180.0, metavar="SECONDS",
+                        help="game-time limit, from one decision to a day (default 180)")
     parser.add_argument("--no-eye", action="store_true", help="do not run the eye (the engine's own state still decides)")
 
 
@@ -47,7 +49,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_engine_arguments(parser)
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--interactive", action="store_true", help="read orders from standard input while playing")
-    parser.add_argument("--record", metavar="PATH", help="where to write the record (default runs/<timestamp>/record.jsonl)")
+    parser.add_argument("--record", metavar="PATH", help="where to write the record, a new file (default runs/<timestamp>-<pid>-<random>/record.jsonl)")
     parser.add_argument("--rerun", metavar="PATH", help="also save a Rerun recording (.rrd) of frames, map, route and receipts")
     parser.add_argument("--visible", action="store_true", help="show the engine's window (needs a display)")
     mode = parser.add_mutually_exclusive_group()
@@ -58,8 +60,18 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def config_from(args: argparse.Namespace, seed: int | None = None) -> RunConfig:
     """The RunConfig of the command line; a time limit that is not a positive number of seconds,
     or a negative seed, is refused here (one line, exit 2) before any engine starts."""
-    if not (math.isfinite(args.timeout) and args.timeout > 0):
-        raise VdsgError(f"--timeout must be a positive number of seconds, not `{args.timeout:g}`")
+    low, high = timeout_bounds(args.engine)
+    if not (math.isfinite(args.timeout) and low <= args.timeout <= high):
+        raise VdsgError(f"--timeout must be from {low:g} s (one decision) to {high:g} s of game time, "
+                        f"not `{args.timeout:g}`")
+    if args.map is not None and not args.map.strip():
+        raise VdsgError("--map must name a map, not an empty string")
+    if args.data is not None:
+        data = Path(args.data)
+        if data.exists() and not data.is_dir():
+            raise VdsgError(f"--data `{args.data}` is a file, not a folder (give the folder holding MAPHEAD and GAMEMAPS)")
+        if not data.exists():
+            raise VdsgError(f"--data folder `{args.data}` does not exist")
     chosen = args.seed if seed is None else seed
     if chosen < 0:
         raise VdsgError(f"--seed must not be negative, not `{chosen}`")
@@ -74,28 +86,51 @@ def config_from(args: argparse.Namespace, seed: int | None = None) -> RunConfig:
 
 
 def run(args: argparse.Namespace) -> int:
+    """Every check a user's input can fail is made here, before an engine starts: the options,
+    the orders, the display, the record's path; then the run, with SIGTERM handled from the start
+    (an engine starting when it arrives is closed, not orphaned)."""
     console = Console("json" if args.json else "quiet" if args.quiet else "text")
-    preflight_orders(args.order)
-    record_path = Path(args.record) if args.record else default_path()
+    config = config_from(args)
+    preflight_orders(args.order, arsenal_of(args.engine))
+    if args.visible:
+        require_display()
+    if args.record:
+        record_path = Path(args.record)
+        check_new_file(record_path)
+    else:
+        record_path = new_run_folder() / "record.jsonl"
     if args.rerun:
         check_writable(Path(args.rerun))
-    built = build_run(config_from(args), record_path=record_path, console=console)
-    if args.rerun:
-        from vdsg.viewer import attach_rerun
-
-        try:
-            attach_rerun(built, Path(args.rerun))
-        except BaseException:
-            built.close()
-            raise
-    if args.interactive:
-        _read_orders_from_stdin(built.referee)
     previous = signal.signal(signal.SIGTERM, _terminate)
     try:
+        try:
+            built = build_run(config, record_path=record_path, console=console)
+        except BaseException:
+            _drop_empty_folder(record_path, made=not args.record)
+            raise
+        if args.rerun:
+            from vdsg.viewer import attach_rerun
+
+            try:
+                attach_rerun(built, Path(args.rerun))
+            except BaseException:
+                built.close()
+                raise
+        if args.interactive:
+            _read_orders_from_stdin(built.referee, console)
         summary = built.play()
     finally:
         signal.signal(signal.SIGTERM, previous)
     return EXIT_CODES.get(summary["outcome"], 1)
+
+
+def _drop_empty_folder(record_path: Path, made: bool) -> None:
+    """The run folder made for a run that never started is removed again (only if still empty)."""
+    if made:
+        try:
+            record_path.parent.rmdir()
+        except OSError:
+            pass
 
 
 def _terminate(signum, frame) -> None:
@@ -116,13 +151,34 @@ def check_writable(path: Path) -> None:
         raise RecordError(f"`{path}` is a folder, not a file")
 
 
-def _read_orders_from_stdin(referee) -> None:
-    """A daemon thread: each line typed is submitted; it takes effect at the next decision."""
+def _read_orders_from_stdin(referee, console: Console, stream=None) -> threading.Thread:
+    """A daemon thread: each line typed is submitted; it takes effect at the next decision.
+
+    Lines are read as bytes and decoded here: a line that is not UTF-8 is submitted with its bad
+    bytes as surrogate escapes, so intake refuses it as a phrase, with the column. Whatever else
+    goes wrong is said on the console and reading goes on; the end of the input is said too.
+    """
+    source = stream if stream is not None else sys.stdin.buffer
 
     def pump() -> None:
-        for line in sys.stdin:
-            text = line.strip()
-            if text:
+        while True:
+            try:
+                raw = source.readline()
+            except Exception as exc:  # noqa: BLE001 - the reader must never die silently
+                console.say(None, f"orders: cannot read standard input ({exc}); no more orders are read",
+                            event="stdin")
+                return
+            if not raw:
+                console.say(None, "orders: end of standard input; no more orders are read", event="stdin")
+                return
+            text = raw.decode("utf-8", "surrogateescape").strip(" \r\n")
+            if not text.strip():
+                continue
+            try:
                 referee.submit(text)
+            except Exception as exc:  # noqa: BLE001
+                console.say(None, f"orders: could not take `{text}`: {exc}", event="stdin")
 
-    threading.Thread(target=pump, name="orders-from-stdin", daemon=True).start()
+    reader = threading.Thread(target=pump, name="orders-from-stdin", daemon=True)
+    reader.start()
+    return reader

@@ -19,6 +19,11 @@ from vdsg.engines.guard import EpisodeGuard
 from vdsg.errors import EngineError, WadError
 from vdsg.spec import Button, MaskedCommand
 
+from .reaper import Reaper
+from .wadcheck import validate_wad
+
+ENGINE_PROCESS = "vizdoom"  # the command name of the engine process ViZDoom's init() forks
+
 RESOLUTIONS = {"320x240": "RES_320X240", "640x480": "RES_640X480"}
 DEFAULT_MAP = "E1M1"
 DEFAULT_SKILL = 3
@@ -146,15 +151,20 @@ class VizDoomEngine:
         self.timeout_s = timeout_s
         maps: set[str] = set()
         for wad in (self.iwad, *self.pwads):
+            validate_wad(wad)  # ViZDoom dies with SIGSEGV on a lump past the end of the file
             maps.update(wad_maps(wad))
         if self.map_name not in maps:
             raise WadError(f"map `{map_name}` is not in {', '.join(f'`{w}`' for w in (self.iwad, *self.pwads))}")
         self.units = UNITS
-        self._game = self._start(visible)
-        self._vd = __import__("vizdoom")
-        self._variables = [getattr(self._vd.GameVariable, v) for v in VARIABLES]
         self._guard = EpisodeGuard()
-        self._tic = 0
+        self._game = self._start(visible)
+        try:
+            self._vd = __import__("vizdoom")
+            self._variables = [getattr(self._vd.GameVariable, v) for v in VARIABLES]
+            self._tic = 0
+        except BaseException:
+            self.close()
+            raise
 
     # --- configuration -------------------------------------------------------------------------
 
@@ -196,11 +206,24 @@ class VizDoomEngine:
             ]
         )
         game.add_game_args("+vid_forcesurface 0 +snd_efx 0")
+        # The engine process ViZDoom forks must not outlive us, however we end (reaper.py).
+        self._reaper = Reaper(ENGINE_PROCESS)
         try:
             game.init()
         except Exception as exc:
+            self._abandon(game)
             raise EngineError(f"vizdoom failed to start: {str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__}") from None
+        except BaseException:  # SIGTERM or Ctrl-C while the engine started: close it, then go
+            self._abandon(game)
+            raise
         return game
+
+    def _abandon(self, game: Any) -> None:
+        try:
+            game.close()
+        except Exception:  # noqa: BLE001 - a half-started engine has little to close
+            pass
+        self._reaper.release()
 
     def describe(self) -> dict[str, Any]:
         return {
@@ -245,6 +268,7 @@ class VizDoomEngine:
                 self._game.close()
             except Exception:  # a dead engine process has nothing left to close
                 pass
+            self._reaper.release()
 
     def __enter__(self) -> "VizDoomEngine":
         return self

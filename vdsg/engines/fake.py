@@ -27,6 +27,8 @@ FAKE_UNITS = Units(
 )
 WALK_PER_TIC = 1.0  # fake units per tic; twice that with SPEED
 TURN_PER_TIC = 5.0  # degrees per tic for a binary turn
+# The scripted world can hand the pilot any weapon of the spec (`give_at`), so every order naming one is taken.
+FAKE_WEAPONS: frozenset[Weapon] = frozenset(Weapon)
 SLOT_WEAPON = {1: Weapon.FIST, 2: Weapon.PISTOL, 3: Weapon.SHOTGUN, 4: Weapon.CHAINGUN}
 
 

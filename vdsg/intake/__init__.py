@@ -23,21 +23,30 @@ from .conflicts import UNIVERSE, Conflict, ConflictTable, Reason, conflict_oracl
 from .meaning import Condition, Meaning, When, explain
 from .parse import Action, Clause, Phrase, parse_phrase
 from .refusals import (
+    AmbiguousError,
     Cause,
+    CharacterError,
     ContradictoryError,
     ExcludedByOrderError,
     Exclusion,
     IntakeRefusal,
     NamedConflict,
     NotStandingError,
+    TooLongError,
     UnparseableError,
+    WeaponMissingError,
 )
 from .preflight import preflight_orders
-from .standing import Heard, IntakeResult, StandingOrder, StandingOrders, hear
+from .standing import Arsenal, Heard, IntakeResult, StandingOrder, StandingOrders, hear
 
 __all__ = [
     "UNIVERSE",
+    "Arsenal",
     "Action",
+    "AmbiguousError",
+    "CharacterError",
+    "TooLongError",
+    "WeaponMissingError",
     "Cause",
     "Clause",
     "Condition",

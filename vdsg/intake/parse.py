@@ -18,13 +18,25 @@ from lark import Token, Tree
 from vdsg.grammar import grammar_text
 from vdsg.spec import Goal, Weapon
 
-from .refusals import UnparseableError
+from vdsg.errors import printable
+
+from .refusals import CharacterError, TooLongError, UnparseableError
 from .words import WHITESPACE, describe_expected
 
 # The rule names of orders.lark that are clauses, each named after its spec.orders constructor.
 ORDER_FORMS: tuple[str, ...] = ("hold_fire", "hold_position", "use_only", "forbid_weapon", "only_goal", "forbid_goal")
 GOAL_NAMES = {g.name.lower(): g for g in Goal}
 WEAPON_NAMES = {w.name.lower(): w for w in Weapon}
+
+# The longest phrase intake reads, in characters (the longest phrase the grammar's own examples
+# need is under 100); a longer one is refused whole, quoting only its start.
+MAX_PHRASE = 200
+QUOTED_START = 40
+# Orders are written in printable ASCII and the typographic apostrophe, nothing else: Unicode case
+# folding would otherwise read `ſtop` as `stop` or a Kelvin sign as `k`, and `\s` would read a
+# control character, a no-break space or a line separator as a space.
+TYPOGRAPHIC_APOSTROPHE = "’"
+_OUTSIDE = re.compile(r"[^\x20-\x7e’]")
 
 # What a refusal quotes as the word it could not read: a run of word characters, or one character.
 _WORD_AT = re.compile(r"[\w'’-]+|\S")
@@ -96,11 +108,24 @@ def parse_phrase(text: str) -> Phrase:
     """Parse a whole phrase, or raise UnparseableError (column, what was found, what was expected)."""
     if not isinstance(text, str):
         raise TypeError("an order phrase is a string")
+    check_characters(text)
     try:
         tree = parser().parse(text)
     except lark.UnexpectedInput as exc:
         raise _unparseable(text, exc) from None
     return Phrase(text, tuple(_clause(text, node) for node in tree.children if isinstance(node, Tree)))
+
+
+def check_characters(text: str) -> None:
+    """Refuse a phrase longer than MAX_PHRASE, or holding a character outside printable ASCII and `’`.
+
+    The refusal's text has every such character escaped (printable), so neither the console nor a
+    record ever receives a control character or a lone surrogate from an order."""
+    if len(text) > MAX_PHRASE:
+        raise TooLongError(printable(text[:QUOTED_START]), len(text), MAX_PHRASE)
+    bad = _OUTSIDE.search(text)
+    if bad is not None:
+        raise CharacterError(printable(text), bad.start() + 1, printable(bad.group(0)))
 
 
 # --- from the tree to clauses ------------------------------------------------------------------

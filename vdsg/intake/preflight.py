@@ -11,14 +11,18 @@ from typing import Sequence
 
 from vdsg.errors import IntakeError
 
-from .standing import StandingOrders
+from vdsg.errors import printable
+
+from .standing import Arsenal, StandingOrders
 
 
-def preflight_orders(texts: Sequence[str]) -> StandingOrders:
-    """The standing orders the texts make, or IntakeError for the first one intake refuses."""
-    standing = StandingOrders()
+def preflight_orders(texts: Sequence[str], arsenal: Arsenal | None = None) -> StandingOrders:
+    """The standing orders the texts make, or IntakeError for the first one intake refuses.
+
+    `arsenal`: the weapons of the engine the run is for (an order naming another is refused)."""
+    standing = StandingOrders(arsenal=arsenal)
     for text in texts:
         result = standing.intake(text)
         if result.refusal is not None:
-            raise IntakeError(f"--order `{text}` refused: {result.refusal}")
+            raise IntakeError(f"--order `{printable(result.text)}` refused: {result.refusal}")
     return standing

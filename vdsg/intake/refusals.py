@@ -20,6 +20,8 @@ class Cause(Enum):
     CONTRADICTORY = "contradictory"
     EXCLUDED = "excluded by an order"
     NOT_STANDING = "nothing to cancel"
+    WEAPON_MISSING = "a weapon the engine lacks"
+    AMBIGUOUS = "ambiguous"
 
 
 def quoted(texts: tuple[str, ...] | list[str]) -> str:
@@ -151,3 +153,67 @@ def _either(options: tuple[str, ...]) -> str:
     if not options:
         return "nothing more"
     return options[0] if len(options) == 1 else ", ".join(options[:-1]) + " or " + options[-1]
+
+
+class CharacterError(UnparseableError):
+    """A character orders are never written in (only ASCII and the typographic apostrophe are):
+    its column and the character shown as a visible escape. The refusal keeps the phrase with
+    every such character escaped, so a record never holds a control character or a lone surrogate."""
+
+    def __init__(self, text: str, column: int, found: str) -> None:
+        self.column = column
+        self.found = found
+        self.expected = ()
+        IntakeRefusal.__init__(
+            self, text,
+            f"`{found}` is not a character orders are written in (ASCII letters, digits, spaces, "
+            f"punctuation and `’`)",
+            where=f" at column {column}",
+        )
+
+
+class TooLongError(UnparseableError):
+    """A phrase longer than the limit; the refusal quotes only its start."""
+
+    def __init__(self, start: str, length: int, limit: int) -> None:
+        self.column = limit + 1
+        self.found = None
+        self.expected = ()
+        self.length = length
+        IntakeRefusal.__init__(
+            self, start, f"the order is {length} characters long, more than {limit}; it starts `{start}…`",
+            where=f" at column {limit + 1}",
+        )
+
+    def to_json(self) -> dict[str, Any]:
+        return {**super().to_json(), "length": self.length}
+
+
+class WeaponMissingError(IntakeRefusal):
+    """A clause naming a weapon the engine the orders are for does not have."""
+
+    cause = Cause.WEAPON_MISSING
+
+    def __init__(self, text: str, clause: str, weapon: str, engine: str, arsenal: tuple[str, ...]) -> None:
+        self.clause = clause
+        self.weapon = weapon
+        super().__init__(text, f"`{clause}` names the {weapon}, which {engine} does not have "
+                               f"(its weapons: {', '.join(arsenal)})")
+
+    def to_json(self) -> dict[str, Any]:
+        return {**super().to_json(), "clause": self.clause, "weapon": self.weapon}
+
+
+class AmbiguousError(IntakeRefusal):
+    """A phrase two readers could take two ways; it is refused rather than guessed."""
+
+    cause = Cause.AMBIGUOUS
+
+    def __init__(self, text: str, cancel: str, order: str) -> None:
+        self.cancel = cancel
+        self.order = order
+        super().__init__(
+            text,
+            f"`{cancel}` is followed by `{order}`, which could be one more order to cancel or a new order; "
+            f"say `cancel {order}` to cancel it too, or give `{order}` as a phrase of its own",
+        )

@@ -22,18 +22,22 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any, Iterable
 
-from vdsg.spec import Order, describe
+from vdsg.spec import Order, Weapon, describe, weapon_name
 
 from .compile import compile_clause
 from .conflicts import Conflict, ConflictOracle, canonical_key, conflict_oracle
 from .parse import Action, Clause, Phrase, parse_phrase
 from .refusals import (
+    AmbiguousError,
+    CharacterError,
     ContradictoryError,
     ExcludedByOrderError,
     Exclusion,
     IntakeRefusal,
     NamedConflict,
     NotStandingError,
+    TooLongError,
+    WeaponMissingError,
 )
 
 
@@ -132,6 +136,9 @@ def hear(text: str) -> Heard:
     """Parse a phrase now, so an unreadable one is answered at once; `StandingOrders.take` applies it later."""
     try:
         return Heard(text, phrase=parse_phrase(text))
+    except (CharacterError, TooLongError) as refusal:
+        # Kept as the refusal quotes it: escaped, and only the start of a phrase too long to read.
+        return Heard(refusal.text, refusal=refusal)
     except IntakeRefusal as refusal:
         return Heard(text, refusal=refusal)
 
@@ -144,8 +151,11 @@ class StandingOrders:
     the outcome is the same unless another phrase was taken in between.
     """
 
-    def __init__(self, oracle: ConflictOracle | None = None) -> None:
+    def __init__(self, oracle: ConflictOracle | None = None, arsenal: Arsenal | None = None) -> None:
+        """`arsenal`: the weapons of the engine the orders are for (None: every weapon of the spec);
+        a clause naming a weapon outside it is refused."""
         self._oracle = oracle
+        self.arsenal = arsenal
         self._entries: tuple[StandingOrder, ...] = ()
         self._orders: tuple[Order, ...] = ()
         self._next_id = 1
@@ -172,7 +182,7 @@ class StandingOrders:
         heard = text if isinstance(text, Heard) else hear(text)
         if heard.phrase is None:
             return IntakeResult(heard.text, refusal=heard.refusal, standing=self._entries)
-        return _decide(self._entries, self._next_id, heard.phrase, self.oracle())
+        return _decide(self._entries, self._next_id, heard.phrase, self.oracle(), self.arsenal)
 
     def intake(self, text: str) -> IntakeResult:
         """Take one phrase: apply it whole when accepted; when refused, nothing changes."""
@@ -206,13 +216,34 @@ class StandingOrders:
 # --- the decision, a pure function of the standing set and the phrase --------------------------
 
 
-def _decide(entries: tuple[StandingOrder, ...], next_id: int, phrase: Phrase, oracle: ConflictOracle) -> IntakeResult:
+@dataclass(frozen=True)
+class Arsenal:
+    """The weapons one engine has, by the spec's names, and the engine's name for a refusal."""
+
+    engine: str
+    weapons: frozenset[Weapon]
+
+    def names(self) -> tuple[str, ...]:
+        return tuple(weapon_name(w) for w in sorted(self.weapons))
+
+
+def _decide(entries: tuple[StandingOrder, ...], next_id: int, phrase: Phrase, oracle: ConflictOracle,
+            arsenal: Arsenal | None = None) -> IntakeResult:
+    def refuse(refusal: IntakeRefusal) -> IntakeResult:
+        return IntakeResult(phrase.text, refusal=refusal, standing=entries, phrase=phrase)
+
+    for clause in phrase.clauses:
+        if arsenal is not None and clause.weapon is not None and clause.weapon not in arsenal.weapons:
+            return refuse(WeaponMissingError(phrase.text, clause.text, weapon_name(clause.weapon),
+                                             arsenal.engine, arsenal.names()))
+    for first, then in zip(phrase.clauses, phrase.clauses[1:]):
+        joined = phrase.text[first.end:then.start].strip(" ,;").lower()
+        if first.action == Action.CANCEL and then.action == Action.ORDER and joined == "and":
+            # "cancel hold position and never retreat": an English reader cancels both; never give it.
+            return refuse(AmbiguousError(phrase.text, first.text, then.text))
     given = [(c, compile_clause(c)) for c in phrase.with_action(Action.ORDER)]
     withdrawn = [(c, compile_clause(c)) for c in phrase.with_action(Action.CANCEL)]
     cancel_all = bool(phrase.with_action(Action.CANCEL_ALL))
-
-    def refuse(refusal: IntakeRefusal) -> IntakeResult:
-        return IntakeResult(phrase.text, refusal=refusal, standing=entries, phrase=phrase)
 
     given_orders = {o for _, o in given}
     both = [c.text for c, o in given + withdrawn if o in given_orders & {w for _, w in withdrawn}]
