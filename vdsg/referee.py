@@ -12,6 +12,9 @@ from __future__ import annotations
 
 import json
 import queue
+import signal
+import threading
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from typing import Any, Callable, Protocol, Sequence
 
@@ -60,6 +63,30 @@ class Hooks:
 
     on_decision: list[Callable[[Observation, Facts, dict], None]] = field(default_factory=list)
     on_finish: list[Callable[[dict], None]] = field(default_factory=list)
+
+
+@contextmanager
+def signals_held():
+    """Hold SIGINT and SIGTERM off for a few statements: a Ctrl-C arriving inside is raised at the
+    end, so a decision line written is always a decision counted (and one not counted is never
+    written). Only the main thread can swap handlers; elsewhere this holds nothing."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    caught: list[int] = []
+    held = {}
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        handler = signal.getsignal(sig)
+        if callable(handler):
+            held[sig] = handler
+            signal.signal(sig, lambda signum, frame: caught.append(signum))
+    try:
+        yield
+    finally:
+        for sig, handler in held.items():
+            signal.signal(sig, handler)
+        for signum in caught[:1]:
+            held[signum](signum, None)
 
 
 class Referee:
@@ -157,10 +184,10 @@ class Referee:
                 self._apply_inbox(self._decisions, obs.tic / units.tics_per_second)
                 if timer is not None:
                     timer.lap("orders")
+                # Counted where its line is written (in _decide, with Ctrl-C held off across the
+                # write and the count): a step the engine fails or Ctrl-C cuts short still leaves its
+                # decision line, and the summary's count is always the record's.
                 command = self._decide(obs)
-                # Counted once made and recorded: a step the engine fails or Ctrl-C cuts short still
-                # leaves its decision line, and the summary's count is the record's.
-                self._decisions += 1
                 obs = self.engine.step(command, units.tics_per_decision)
                 if timer is not None:
                     timer.lap("engine")
@@ -230,7 +257,9 @@ class Referee:
         if readings:
             line["senses"] = readings
         line["masked"] = command_to_json(mask_command(act.command, atoms, orders))
-        written = self._write(line)
+        with signals_held():
+            written = self._write(line)
+            self._decisions += 1
         command = replay_command(json.loads(written), atoms, orders)
         if timer is not None:
             timer.lap("record")
@@ -260,7 +289,9 @@ class Referee:
             "engine": self.engine.describe(),
             "units": vars(self.engine.units),
             "seed": seed,
-            "orders": list(initial_orders),
+            # As intake keeps them: a phrase with a character orders never use is kept escaped, so
+            # no record holds a control character or a lone surrogate (duckdb and pandas read it).
+            "orders": [hear(text).text for text in initial_orders],
             "actor": self.actor.name,
             "stages": ["engine", type(self.situation).__name__, "atoms_from_facts", "spec.admit",
                        f"actor:{self.actor.name}", "spec.select", type(self.actuator).__name__,
