@@ -31,7 +31,8 @@ def test_generated_phrases_parse_and_narrow(text, situation):
 def test_generated_phrases_are_never_refused_as_unparseable(text):
     result = StandingOrders().intake(text)
     # A fresh standing set can still refuse a generated phrase, but only for what it says.
-    assert result.ok or result.refusal.cause in (Cause.CONTRADICTORY, Cause.NOT_STANDING), str(result.refusal)
+    # (a cancel joined by `and` to an order is refused as ambiguous: what it says is unclear)
+    assert result.ok or result.refusal.cause in (Cause.CONTRADICTORY, Cause.NOT_STANDING, Cause.AMBIGUOUS), str(result.refusal)
 
 
 @MODEST

@@ -23,8 +23,13 @@ from hypothesis.extra.lark import from_lark
 
 from vdsg.spec import BOOL, WEAPONS, Atoms, applicable, members, narrow
 
+from functools import lru_cache
+
+from vdsg.spec import describe
+
+from .compile import compile_clause
 from .meaning import explain
-from .parse import parser
+from .parse import MAX_PHRASE, Action, parse_phrase, parser
 from .refusals import Cause, IntakeRefusal
 from .standing import StandingOrders
 
@@ -35,10 +40,10 @@ SEPARATORS = (" ", "  ", ", ", ",", "; ", " and ", "\t", "")
 
 
 def _from_grammar(start: str) -> st.SearchStrategy[str]:
-    # Whitespace is mostly one plain space (so failures read easily) and otherwise anything `\s+`
-    # matches, exotic Unicode spaces included.
-    spaces = st.one_of(st.just(" "), st.from_regex(re.compile(r"\s+"), fullmatch=True))
-    return from_lark(parser(), start=start, explicit={"_WS": spaces})
+    # Whitespace is mostly one plain space (so failures read easily) and otherwise a run of spaces:
+    # the grammar's _WS, since every other character is refused before the parser (parse.py).
+    spaces = st.one_of(st.just(" "), st.from_regex(re.compile(r" +"), fullmatch=True))
+    return from_lark(parser(), start=start, explicit={"_WS": spaces}).filter(lambda t: len(t) <= MAX_PHRASE)
 
 
 def valid_phrases() -> st.SearchStrategy[str]:
@@ -128,6 +133,13 @@ PROBE_SITUATIONS: tuple[Atoms, ...] = tuple(
 )
 
 
+@lru_cache(maxsize=1)
+def _shared_oracle():
+    from .conflicts import conflict_oracle
+
+    return conflict_oracle()
+
+
 class FuzzViolation(Exception):
     """An outcome that breaks an intake rule (counted as a crash)."""
 
@@ -159,7 +171,13 @@ class FuzzCounts:
 
 
 def check_phrase(standing: StandingOrders, text: str) -> Cause | None:
-    """Take one phrase; return its refusal cause (None when accepted), or raise FuzzViolation."""
+    """Take one phrase; return its refusal cause (None when accepted), or raise FuzzViolation.
+
+    Beyond "no crash": a refusal has a reason and changes nothing; an accepted standing set can be
+    met, every order in it has a meaning, narrowing never widens A(s); and meaning round-trips:
+    the canonical text of every clause of an accepted phrase parses back to that same clause
+    (`only use the super shotgun` for `ssg only`, `cancel hold fire` for `cancel ceasefire`).
+    """
     before = standing.entries
     result = standing.intake(text)
     if result.refusal is not None:
@@ -167,22 +185,53 @@ def check_phrase(standing: StandingOrders, text: str) -> Cause | None:
             raise FuzzViolation(f"refusal of {text!r} gives no reason")
         if standing.entries != before:
             raise FuzzViolation(f"refused {text!r} changed the standing orders")
+        result.text.encode("utf-8")  # a refusal kept for the record holds no lone surrogate
         return result.refusal.cause
-    if not standing.oracle().conflicts_among(standing.orders) == ():
+    if standing.oracle().conflicts_among(standing.orders) != ():
         raise FuzzViolation(f"accepted {text!r} left a contradictory standing set")
-    for order in standing.orders:
-        if not explain(order).precondition:
-            raise FuzzViolation(f"accepted {text!r} has an order without a meaning")
-    for atoms in PROBE_SITUATIONS:
-        if not members(narrow(BOOL, atoms, standing.orders)) <= members(applicable(BOOL, atoms)):
-            raise FuzzViolation(f"accepted {text!r} widened A(s) at {atoms}")
+    problem = _standing_set_problem(frozenset(standing.orders))
+    if problem:
+        raise FuzzViolation(f"accepted {text!r}: {problem}")
+    assert result.phrase is not None
+    for clause in result.phrase.clauses:
+        problem = _round_trip_problem(clause.action, None if clause.action == Action.CANCEL_ALL else compile_clause(clause))
+        if problem:
+            raise FuzzViolation(f"accepted {text!r}, clause `{clause.text}`: {problem}")
     return None
 
 
-def check_session(texts: list[str], counts: FuzzCounts) -> None:
+@lru_cache(maxsize=1 << 16)
+def _standing_set_problem(orders: frozenset) -> str | None:
+    """What is wrong with an accepted standing set (a pure function of the set, so kept per set)."""
+    for order in orders:
+        if not explain(order).precondition:
+            return "an order without a meaning"
+    for atoms in PROBE_SITUATIONS:
+        if not members(narrow(BOOL, atoms, tuple(orders))) <= members(applicable(BOOL, atoms)):
+            return f"narrowing widened A(s) at {atoms}"
+    return None
+
+
+@lru_cache(maxsize=1 << 12)
+def _round_trip_problem(action: Action, order) -> str | None:
+    """The canonical words of one clause must parse back to the same action on the same order."""
+    words = "cancel all" if order is None else describe(order)
+    canonical = words if action == Action.ORDER else ("cancel all" if order is None else f"cancel {words}")
+    try:
+        back = parse_phrase(canonical).clauses
+    except IntakeRefusal as refusal:
+        return f"its canonical text `{canonical}` is refused ({refusal})"
+    if len(back) != 1 or back[0].action != action:
+        return f"its canonical text `{canonical}` reads as {len(back)} clause(s) of another kind"
+    if order is not None and compile_clause(back[0]) != order:
+        return f"its canonical text `{canonical}` means another order"
+    return None
+
+
+def check_session(texts: list[str], counts: FuzzCounts, arsenal=None) -> None:
     """Take phrases in a row into fresh standing orders, counting outcomes; never raises."""
     counts.sessions += 1
-    standing = StandingOrders()
+    standing = StandingOrders(oracle=_shared_oracle(), arsenal=arsenal)
     for text in texts:
         counts.phrases += 1
         try:
@@ -196,6 +245,21 @@ def check_session(texts: list[str], counts: FuzzCounts) -> None:
             counts.accepted += 1
         else:
             counts.refused[cause] += 1
+
+
+def run_phrases(phrases: int, seed_value: int, arsenal=None) -> FuzzCounts:
+    """`phrases` phrases in sessions of one to four, in-process and without Hypothesis (phrasegen.py):
+    the million-phrase fuzz. `arsenal` (an intake Arsenal) takes the orders as for that engine."""
+    import random
+
+    from .phrasegen import session
+
+    rng = random.Random(seed_value)
+    counts = FuzzCounts()
+    while counts.phrases < phrases:
+        texts = session(rng)[: phrases - counts.phrases]
+        check_session(texts, counts, arsenal)
+    return counts
 
 
 def run_fuzz(examples: int, seed_value: int) -> FuzzCounts:
@@ -227,6 +291,7 @@ __all__ = [
     "check_session",
     "mutated_phrases",
     "run_fuzz",
+    "run_phrases",
     "sessions",
     "token_salad",
     "valid_clauses",

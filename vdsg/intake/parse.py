@@ -181,9 +181,23 @@ def _expected_terminals(exc: lark.UnexpectedInput) -> set[str]:
     state = getattr(exc, "interactive_parser", None)
     if state is None:  # not raised by the LALR parser itself: fall back to Lark's own list
         return set(getattr(exc, "expected", None) or getattr(exc, "allowed", None) or ())
+    stack = getattr(getattr(state, "parser_state", None), "state_stack", None)
+    key = tuple(stack) if stack is not None else None
+    known = _EXPECTED.get(key) if key is not None else None
+    if known is not None:
+        return set(known)
     here = set(state.accepts())
     if WHITESPACE in here:
         after_space = state.copy()
         after_space.feed_token(Token(WHITESPACE, " "))
         here |= set(after_space.accepts())
+    if key is not None and len(_EXPECTED) < _EXPECTED_MAX:
+        _EXPECTED[key] = frozenset(here)
     return here
+
+
+# What the parser accepts depends only on its LALR state stack, and asking (Lark's `accepts`, one
+# trial parse per terminal) costs milliseconds, so each stack's answer is kept: refusals stay as
+# informative and cost microseconds once seen (the stacks a phrase can reach are few).
+_EXPECTED: dict[tuple, frozenset[str]] = {}
+_EXPECTED_MAX = 4096

@@ -7,6 +7,7 @@ listed in SPELLINGS.
 
 from __future__ import annotations
 
+from functools import cache
 from typing import Iterable
 
 from vdsg.spec import GOALS, WEAPONS, weapon_name
@@ -38,6 +39,11 @@ def spelling(terminal: str) -> str:
 
 def describe_expected(terminals: Iterable[str]) -> tuple[str, ...]:
     """The distinct plain-word descriptions of some terminals: words, then kinds of word, then ends."""
+    return _describe(frozenset(terminals))
+
+
+@cache
+def _describe(terminals: frozenset[str]) -> tuple[str, ...]:
     names = set(terminals) - {WHITESPACE}
     words: set[str] = set()
     kinds: list[str] = []
