@@ -40,7 +40,10 @@ def _stat(pid: int) -> tuple[int, str, int] | None:
 
 
 def _children(parent: int) -> set[int]:
+    """The parent's child processes: from /proc/PID/task/TID/children where the kernel keeps that
+    list, else by reading every process's parent id."""
     found: set[int] = set()
+    listed = False
     try:
         tasks = os.listdir(f"/proc/{parent}/task")
     except OSError:
@@ -48,8 +51,15 @@ def _children(parent: int) -> set[int]:
     for tid in tasks:
         try:
             found.update(int(p) for p in Path(f"/proc/{parent}/task/{tid}/children").read_text().split())
+            listed = True
         except OSError:
             continue
+    if not listed:
+        for entry in os.listdir("/proc"):
+            if entry.isdigit():
+                info = _stat(int(entry))
+                if info is not None and info[0] == parent:
+                    found.add(int(entry))
     return found
 
 
