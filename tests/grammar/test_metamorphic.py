@@ -99,10 +99,12 @@ def test_case_does_not_matter(text, flips):
 
 
 @MODEST
-@given(valid_phrases(), st.lists(st.sampled_from([" ", "  ", "\t", " \n ", "\u00a0", "\u3000"]), min_size=1))
+@given(valid_phrases(), st.lists(st.sampled_from([" ", "  ", "   "]), min_size=1))
 def test_spacing_does_not_matter(text, spaces):
+    # Runs of spaces only: a tab, a line break or a Unicode space is refused with its column
+    # (tests/frontdoor/test_intake_front_door.py), whatever the phrase around it.
     runs = iter(spaces * (len(text) + 1))
-    respaced = re.sub(r"\s+", lambda _: next(runs), text)
+    respaced = re.sub(r" +", lambda _: next(runs), text)
     assert outcome(StandingOrders().intake(text)) == outcome(StandingOrders().intake(respaced))
 
 

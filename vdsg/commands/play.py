@@ -71,7 +71,7 @@ def config_from(args: argparse.Namespace, seed: int | None = None) -> RunConfig:
         if data.exists() and not data.is_dir():
             raise VdsgError(f"--data `{args.data}` is a file, not a folder (give the folder holding MAPHEAD and GAMEMAPS)")
         if not data.exists():
-            raise VdsgError(f"--data folder `{args.data}` does not exist")
+            raise VdsgError(f"data directory `{args.data}` does not exist")
     chosen = args.seed if seed is None else seed
     if chosen < 0:
         raise VdsgError(f"--seed must not be negative, not `{chosen}`")

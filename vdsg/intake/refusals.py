@@ -214,6 +214,6 @@ class AmbiguousError(IntakeRefusal):
         self.order = order
         super().__init__(
             text,
-            f"`{cancel}` is followed by `{order}`, which could be one more order to cancel or a new order; "
-            f"say `cancel {order}` to cancel it too, or give `{order}` as a phrase of its own",
+            f"`{cancel}` and `{order}` are joined by `and`, so `{order}` could be one more order to cancel "
+            f"or a new order; say `cancel {order}` to cancel it too, or give `{order}` as a phrase of its own",
         )

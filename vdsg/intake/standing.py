@@ -236,11 +236,13 @@ def _decide(entries: tuple[StandingOrder, ...], next_id: int, phrase: Phrase, or
         if arsenal is not None and clause.weapon is not None and clause.weapon not in arsenal.weapons:
             return refuse(WeaponMissingError(phrase.text, clause.text, weapon_name(clause.weapon),
                                              arsenal.engine, arsenal.names()))
-    for first, then in zip(phrase.clauses, phrase.clauses[1:]):
-        joined = phrase.text[first.end:then.start].strip(" ,;").lower()
-        if first.action == Action.CANCEL and then.action == Action.ORDER and joined == "and":
-            # "cancel hold position and never retreat": an English reader cancels both; never give it.
-            return refuse(AmbiguousError(phrase.text, first.text, then.text))
+    # "cancel hold position and never retreat": an English reader cancels both, so a phrase that
+    # joins a cancellation and an order with `and` is refused rather than read one way; where the
+    # clauses stand does not matter (clauses are a set), and `,` or `;` still sequence them.
+    cancels, orders = phrase.with_action(Action.CANCEL), phrase.with_action(Action.ORDER)
+    joins = [phrase.text[a.end:b.start].strip(" ,;").lower() for a, b in zip(phrase.clauses, phrase.clauses[1:])]
+    if cancels and orders and "and" in joins:
+        return refuse(AmbiguousError(phrase.text, cancels[0].text, orders[0].text))
     given = [(c, compile_clause(c)) for c in phrase.with_action(Action.ORDER)]
     withdrawn = [(c, compile_clause(c)) for c in phrase.with_action(Action.CANCEL)]
     cancel_all = bool(phrase.with_action(Action.CANCEL_ALL))
