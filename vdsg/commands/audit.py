@@ -1,4 +1,9 @@
-"""`vdsg audit RECORD`: re-verify a recorded run line by line against the spec and the replayed orders."""
+"""`vdsg audit RECORD…`: re-verify recorded runs line by line against the spec and the replayed orders.
+
+Every path given is audited, in order: one that cannot be read (missing, a folder, empty) is
+reported on its own line and the others are still audited. The exit code ranks a failed record
+above an unreadable one above a torn one (see EPILOG).
+"""
 
 from __future__ import annotations
 
@@ -6,7 +11,8 @@ import argparse
 import json
 import sys
 
-from vdsg.audit import FAILED, PASSED, TORN, UNREADABLE, audit, audit_exit_code, printable
+from vdsg.audit import FAILED, PASSED, TORN, UNREADABLE, audit, audit_exit_code
+from vdsg.errors import RecordError, printable
 
 NAME = "audit"
 HELP = "re-check every decision of a record against the spec and the replayed orders; name the first broken line"
@@ -32,19 +38,28 @@ def run(args: argparse.Namespace) -> int:
         from vdsg.signing import load_verifier
 
         key = load_verifier(args.key)
-    reports = []
+    reports, unreadable = [], 0
     for path in args.records:
-        report = audit(path, key=key)
+        try:
+            report = audit(path, key=key)
+        except RecordError as exc:
+            unreadable += 1
+            if args.json:
+                print(json.dumps({"record": path, "passed": False, "error": str(exc)}))
+            print(f"vdsg: {printable(exc)}", file=sys.stderr)
+            continue
         reports.append(report)
         if args.json:
             print(json.dumps(report.to_json()))
         else:
-            print(f"{printable(path)}: {report.sentence()}")
-    code = audit_exit_code(reports)
+            print(printable(f"{path}: {report.sentence()}"))
+    total = len(args.records)
     failed = sum(r.exit_code == FAILED for r in reports)
     torn = sum(r.exit_code == TORN for r in reports)
+    if unreadable:
+        print(f"vdsg: {unreadable} of {total} record(s) could not be read", file=sys.stderr)
     if failed:
-        print(f"vdsg: {failed} of {len(reports)} record(s) failed the audit", file=sys.stderr)
+        print(f"vdsg: {failed} of {total} record(s) failed the audit", file=sys.stderr)
     if torn:
-        print(f"vdsg: {torn} of {len(reports)} record(s) end in a torn line", file=sys.stderr)
-    return code
+        print(f"vdsg: {torn} of {total} record(s) end in a torn line", file=sys.stderr)
+    return audit_exit_code(reports, unreadable)

@@ -18,13 +18,25 @@ from lark import Token, Tree
 from vdsg.grammar import grammar_text
 from vdsg.spec import Goal, Weapon
 
-from .refusals import UnparseableError
+from vdsg.errors import printable
+
+from .refusals import CharacterError, TooLongError, UnparseableError
 from .words import WHITESPACE, describe_expected
 
 # The rule names of orders.lark that are clauses, each named after its spec.orders constructor.
 ORDER_FORMS: tuple[str, ...] = ("hold_fire", "hold_position", "use_only", "forbid_weapon", "only_goal", "forbid_goal")
 GOAL_NAMES = {g.name.lower(): g for g in Goal}
 WEAPON_NAMES = {w.name.lower(): w for w in Weapon}
+
+# The longest phrase intake reads, in characters (the longest phrase the grammar's own examples
+# need is under 100); a longer one is refused whole, quoting only its start.
+MAX_PHRASE = 200
+QUOTED_START = 40
+# Orders are written in printable ASCII and the typographic apostrophe, nothing else: Unicode case
+# folding would otherwise read `ſtop` as `stop` or a Kelvin sign as `k`, and `\s` would read a
+# control character, a no-break space or a line separator as a space.
+TYPOGRAPHIC_APOSTROPHE = "’"
+_OUTSIDE = re.compile(r"[^\x20-\x7e’]")
 
 # What a refusal quotes as the word it could not read: a run of word characters, or one character.
 _WORD_AT = re.compile(r"[\w'’-]+|\S")
@@ -96,11 +108,24 @@ def parse_phrase(text: str) -> Phrase:
     """Parse a whole phrase, or raise UnparseableError (column, what was found, what was expected)."""
     if not isinstance(text, str):
         raise TypeError("an order phrase is a string")
+    check_characters(text)
     try:
         tree = parser().parse(text)
     except lark.UnexpectedInput as exc:
         raise _unparseable(text, exc) from None
     return Phrase(text, tuple(_clause(text, node) for node in tree.children if isinstance(node, Tree)))
+
+
+def check_characters(text: str) -> None:
+    """Refuse a phrase longer than MAX_PHRASE, or holding a character outside printable ASCII and `’`.
+
+    The refusal's text has every such character escaped (printable), so neither the console nor a
+    record ever receives a control character or a lone surrogate from an order."""
+    if len(text) > MAX_PHRASE:
+        raise TooLongError(printable(text[:QUOTED_START]), len(text), MAX_PHRASE)
+    bad = _OUTSIDE.search(text)
+    if bad is not None:
+        raise CharacterError(printable(text), bad.start() + 1, printable(bad.group(0)))
 
 
 # --- from the tree to clauses ------------------------------------------------------------------
@@ -156,9 +181,23 @@ def _expected_terminals(exc: lark.UnexpectedInput) -> set[str]:
     state = getattr(exc, "interactive_parser", None)
     if state is None:  # not raised by the LALR parser itself: fall back to Lark's own list
         return set(getattr(exc, "expected", None) or getattr(exc, "allowed", None) or ())
+    stack = getattr(getattr(state, "parser_state", None), "state_stack", None)
+    key = tuple(stack) if stack is not None else None
+    known = _EXPECTED.get(key) if key is not None else None
+    if known is not None:
+        return set(known)
     here = set(state.accepts())
     if WHITESPACE in here:
         after_space = state.copy()
         after_space.feed_token(Token(WHITESPACE, " "))
         here |= set(after_space.accepts())
+    if key is not None and len(_EXPECTED) < _EXPECTED_MAX:
+        _EXPECTED[key] = frozenset(here)
     return here
+
+
+# What the parser accepts depends only on its LALR state stack, and asking (Lark's `accepts`, one
+# trial parse per terminal) costs milliseconds, so each stack's answer is kept: refusals stay as
+# informative and cost microseconds once seen (the stacks a phrase can reach are few).
+_EXPECTED: dict[tuple, frozenset[str]] = {}
+_EXPECTED_MAX = 4096
