@@ -316,9 +316,19 @@ def _check_format(entry: dict[str, Any]) -> None:
 
 
 def _standing_orders_for(header: HeaderLine) -> StandingOrders:
-    """A fresh set of standing orders, made as the run made its own (vdsg/session.py build_run), so
-    every phrase replays to the verdict the run gave it."""
-    return StandingOrders()
+    """A fresh set of standing orders, made as the run made its own (vdsg/session.py build_run: with
+    the arsenal of the engine the config names), so every phrase replays to the verdict the run gave
+    it. A record not built by build_run (a user's own referee) replays with no arsenal, as it ran."""
+    engine = (header.config or {}).get("engine")
+    if not isinstance(engine, str):
+        return StandingOrders()
+    from vdsg.errors import EngineError
+    from vdsg.session import arsenal_of
+
+    try:
+        return StandingOrders(arsenal=arsenal_of(engine))
+    except EngineError:
+        return StandingOrders()
 
 
 def _order_entries(standing) -> tuple[OrderEntry, ...]:

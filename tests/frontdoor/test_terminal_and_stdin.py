@@ -151,7 +151,7 @@ def test_ctrl_c_never_records_a_decision_the_summary_does_not_count(tmp_path, mo
 
     def write_then_interrupted(self, body):
         data = original(self, body)
-        if body.get("type") == "decision" and body.get("n") == 3:
+        if getattr(body, "TYPE", None) == "decision" and getattr(body, "n", None) == 3:
             os.kill(os.getpid(), signal.SIGINT)
         return data
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import re
 
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from vdsg.intake import (
@@ -19,7 +19,7 @@ from vdsg.intake import (
     parse_phrase,
 )
 from vdsg.intake.fuzz import any_phrase, valid_clauses, valid_phrases
-from vdsg.intake.parse import parser
+from vdsg.intake.parse import MAX_PHRASE, parser
 from vdsg.spec import Weapon, forbid_weapon, use_only
 
 MODEST = settings(max_examples=100, deadline=None)
@@ -64,7 +64,9 @@ def test_clause_order_does_not_matter(setup, clauses, separator, rng):
 def test_a_repeated_clause_changes_nothing(setup, text, data):
     clause = data.draw(st.sampled_from(parse_phrase(text).clauses))
     # In front: a phrase may end in `.`, after which nothing can follow.
-    assert outcome(after(setup, f"{clause.text}, {text}")) == outcome(after(setup, text))
+    repeated = f"{clause.text}, {text}"
+    assume(len(repeated) <= MAX_PHRASE)  # past the length limit a phrase is refused whole, as it should be
+    assert outcome(after(setup, repeated)) == outcome(after(setup, text))
 
 
 @MODEST
