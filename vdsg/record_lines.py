@@ -503,6 +503,8 @@ class DecisionLine(Line):
     facts: dict = json_field(OBJECT, doc="a compact rendering of the facts F(s) (vdsg/facts.py Facts.to_json)")
     masked: CommandEntry = json_field(entry(CommandEntry), doc="the buttons after the mask: what the engine executes")
     damage: dict | None = json_field(OBJECT, optional=True, doc="the hit taken since the last decision, attributed")
+    reward: float | None = json_field(NUMBER, optional=True, doc="the scenario's own reward since the previous decision"
+                                      " (the first: since the episode began), when the engine counts one")
     senses: dict | None = json_field(mapping(OBJECT), optional=True, doc="each sense's reading, by the sense's name")
 
     EXTRA_KEYS: ClassVar[tuple[str, ...]] = ("scores_nonfinite",)
@@ -582,6 +584,8 @@ class SummaryLine(Line):
     health_end: float | None = json_field(nullable(NUMBER), doc="health at the end, engine points")
     damage_by_source: dict = json_field(mapping(OBJECT), doc="damage taken by attributed source: damage, hits, in_view")
     error: str | None = json_field(nullable(STRING), doc="why the run stopped early, if it did")
+    episode_return: float | None = json_field(NUMBER, key="return", optional=True,
+                                              doc="the scenario's own reward over the episode, when the engine counts one")
     death: dict | None = json_field(OBJECT, optional=True, doc="why the pilot died, when it did")
     record: str | None = json_field(STRING, optional=True, doc="the record's own path")
 

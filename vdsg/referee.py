@@ -100,6 +100,7 @@ class Referee:
         self._last_goal: str | None = None
         self._triggers = 0
         self._decisions = 0
+        self._return_so_far = 0.0  # the engine's reward counter at the previous decision
 
     # --- orders --------------------------------------------------------------------------------
 
@@ -227,6 +228,7 @@ class Referee:
             vitals=VitalsEntry(obs.health, obs.armour),
             facts=facts.to_json(),
             damage=None if hit is None else hit.to_json(),
+            reward=self._reward_since_last(obs),
             senses=readings or None,
             masked=CommandEntry.of(mask_command(act.command, atoms, orders)),
         )
@@ -247,6 +249,14 @@ class Referee:
         if timer is not None:
             timer.lap("console and hooks")
         return command
+
+    def _reward_since_last(self, obs: Observation) -> float | None:
+        """The engine's own reward since the previous decision, where it counts one (a scenario)."""
+        total = obs.counters.get("return")
+        if total is None:
+            return None
+        reward, self._return_so_far = float(total) - self._return_so_far, float(total)
+        return reward
 
     # --- record --------------------------------------------------------------------------------
 
@@ -290,6 +300,7 @@ class Referee:
             "shots_on_target": counters.get("shots_on_target"),
             "trigger_decisions": self._triggers,
             "damage_taken": counters.get("damage_taken"),
+            **({"return": counters["return"]} if counters.get("return") is not None else {}),
             "health_end": obs.health if obs is not None else None,
             "damage_by_source": self.ledger.by_source(),
             "error": error,

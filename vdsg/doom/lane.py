@@ -12,7 +12,7 @@ from vdsg.senses.eye.sense import EyeSense
 from vdsg.senses.motion import MotionSense
 from vdsg.doom.door_rays import DoorRays
 from vdsg.navigator.grid import key_mask
-from vdsg.doom.mapsource import navigator_from_wad
+from vdsg.doom.mapsource import doom_navigator, navigator_from_wad
 from vdsg.navigator.navigator import Navigator, navigator_header
 from vdsg.navigator.steering import NavigatorRouter
 from vdsg.doom.situation import DoomSituation
@@ -63,7 +63,9 @@ class GridGround:
 
 def doom_lane(cfg, engine) -> Lane:
     nav = None
-    if cfg.navigate:
+    if cfg.navigate and getattr(engine, "doom_map", None) is not None:
+        nav = doom_navigator(engine.doom_map, engine.skill)  # the map the engine already read (a scenario's)
+    elif cfg.navigate:
         nav = navigator_from_wad(str(engine.iwad), engine.map_name, [str(p) for p in engine.pwads], engine.skill)
     report = DoomSituation(engine.units, ground=GridGround(nav) if nav is not None else None)
     if nav is not None:

@@ -48,7 +48,7 @@ class DoomMapSource:
         self.key_targets: dict[str, Target] = key_targets(self.doom_grid, self.features)
         self.keys_on_map = tuple(sorted(self.key_targets))
         self.exit_ids = tuple(ex.line for ex in self.features.exits)
-        start = doom_map.player_start(1)
+        start = doom_map.spawn_start()
         self.spawn = (start.x, start.y)
         self.visit_radius = VISIT_RADIUS_CELLS * self.grid.cell
         self.use = UseButton(self.doom_grid, self.features)

@@ -35,6 +35,7 @@ THING_MEDIUM = 0x0002
 THING_HARD = 0x0004
 THING_DEAF = 0x0008
 THING_MULTIPLAYER = 0x0010
+DEATHMATCH_START = 11  # the editor number of a deathmatch start
 
 
 @dataclass(frozen=True)
@@ -126,6 +127,17 @@ class DoomMap:
             if thing.type == player:
                 return thing
         raise WadError(f"map `{self.name}` in `{self.source}` has no start for player {player}")
+
+    def spawn_start(self) -> Thing:
+        """Where a single player starts: player 1's start, or on a map with only deathmatch starts
+        (thing type 11, as ViZDoom's duel and competition maps are) the first of those."""
+        for thing in self.things:
+            if thing.type == 1:
+                return thing
+        for thing in self.things:
+            if thing.type == DEATHMATCH_START:
+                return thing
+        raise WadError(f"map `{self.name}` in `{self.source}` has no start for player 1 and no deathmatch start")
 
     def segments(self) -> np.ndarray:
         """All linedefs as an (N, 4) float array x1, y1, x2, y2, in linedef order."""

@@ -58,6 +58,7 @@ class Outcome(Enum):
     EXIT_REACHED = "exit reached"
     DIED = "died"
     TIMED_OUT = "timed out"
+    SCENARIO_ENDED = "scenario ended"  # a ViZDoom scenario's own script ended the episode (it has no exit)
     INTERRUPTED = "interrupted"
     ENGINE_FAILED = "engine failed"
 
