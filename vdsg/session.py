@@ -22,7 +22,7 @@ from vdsg.referee import Referee, StageTimer
 
 ENGINES = ("doom", "wolf")  # the games (`vdsg play --engine`)
 BUILDABLE_ENGINES = (*ENGINES, "fake")  # and the scripted fake engine, for tests, examples and the API
-ACTORS = ("rules", "random")
+ACTORS = ("rules", "random", "memory")  # memory: the rules with the evidence memory (--memory PATH)
 
 
 @dataclass
@@ -34,8 +34,10 @@ class RunConfig:
     skill: int | None = None
     resolution: str = "320x240"
     seed: int = 1
-    timeout_s: float = 180.0  # game time
+    timeout_s: float | None = 180.0  # game time; None: a scenario's own time-out
     actor: str = "rules"
+    scenario: str | None = None  # DOOM: a ViZDoom scenario by name or a path to its .cfg
+    memory: str | None = None  # the evidence memory's file (actor `memory`)
     orders: Sequence[str] = ()
     data_dir: str | None = None  # Wolfenstein: a folder with the user's own game data
     visible: bool = False
@@ -46,6 +48,10 @@ class RunConfig:
     def to_json(self) -> dict[str, Any]:
         """The config as the record's header keeps it (the fake world is written by its lane)."""
         out = {k: (list(v) if isinstance(v, tuple) else v) for k, v in asdict(self).items() if k != "world"}
+        # New keys only where they say something, so a run without them keeps its old header.
+        for key in ("scenario", "memory"):
+            if out[key] is None:
+                del out[key]
         if self.world:
             out["world_things"] = len(self.world)
         return out
@@ -78,11 +84,19 @@ def build_engine(cfg: RunConfig) -> Engine:
     if cfg.engine == "doom":
         from vdsg.doom.adapter import DEFAULT_MAP, DEFAULT_SKILL, VizDoomEngine
 
+        scenario = None
+        if cfg.scenario is not None:
+            from vdsg.doom.scenario import resolve_scenario
+
+            scenario = resolve_scenario(cfg.scenario)
+        skill = cfg.skill if cfg.skill is not None else (scenario.skill if scenario and scenario.skill else DEFAULT_SKILL)
         return VizDoomEngine(
-            iwad=cfg.iwad, pwads=cfg.pwads, map_name=cfg.map or DEFAULT_MAP,
-            skill=DEFAULT_SKILL if cfg.skill is None else cfg.skill, resolution=cfg.resolution,
-            timeout_s=cfg.timeout_s, visible=cfg.visible,
+            iwad=cfg.iwad, pwads=cfg.pwads, map_name=cfg.map or (None if scenario else DEFAULT_MAP),
+            skill=skill, resolution=cfg.resolution,
+            timeout_s=cfg.timeout_s, visible=cfg.visible, scenario=scenario,
         )
+    if cfg.scenario is not None:
+        raise EngineError("--scenario is a DOOM option: ViZDoom's scenarios run on the DOOM engine")
     if cfg.engine == "wolf":
         from vdsg.wolf.lane import build_wolf_engine
 
@@ -99,7 +113,29 @@ def build_actor(cfg: RunConfig, engine: Engine):
         return RuleActor(engine.units)
     if cfg.actor == "random":
         return RandomActor()
+    if cfg.actor == "memory":
+        from vdsg.actors.memory import MemoryActor
+
+        return MemoryActor(engine.units, load_memory(cfg.memory))
     raise EngineError(f"actor `{cfg.actor}` is not one of {', '.join(ACTORS)}")
+
+
+def load_memory(path: str | None):
+    """The evidence memory of `path`: the file's when it exists, an empty one when it does not."""
+    from vdsg.actors.memory import EvidenceMemory
+
+    if path is None:
+        raise EngineError("the memory actor needs a memory file (--memory PATH)")
+    return EvidenceMemory.load(path) if Path(path).exists() else EvidenceMemory()
+
+
+def memory_sha256(path: str | None) -> str | None:
+    """The SHA-256 of the memory file as the run starts (None: there is no file yet)."""
+    import hashlib
+
+    if path is None or not Path(path).is_file():
+        return None
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
 
 
 def build_run(cfg: RunConfig, *, record_path: Path | None = None, console: Console | None = None,
@@ -132,6 +168,8 @@ def build_run(cfg: RunConfig, *, record_path: Path | None = None, console: Conso
     chosen = actor if actor is not None else build_actor(cfg, engine)
     config = cfg.to_json()
     config["actor"] = getattr(chosen, "name", type(chosen).__name__)
+    if cfg.memory is not None:
+        config["memory_sha256"] = memory_sha256(cfg.memory)
     referee = Referee(
         engine, lane.situation, chosen, Actuator(engine.units, lane.router, lane.escape), StandingOrders(),
         record=record, console=console, senses=lane.senses, header={"config": config, **lane.header},

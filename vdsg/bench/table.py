@@ -52,6 +52,7 @@ class Row:
     damage_taken: float | None = None
     shots_on_target: float | None = None
     health_end: float | None = None
+    episode_return: float | None = None  # the scenario's own reward over the episode, where it counts one
     damage_by_source: dict[str, float] = field(default_factory=dict)
     death: Death | None = None
     error: str | None = None
@@ -101,6 +102,7 @@ def row_from_summary(seed: int, summary: Mapping[str, Any], **extra: Any) -> Row
         damage_taken=summary.get("damage_taken"),
         shots_on_target=summary.get("shots_on_target"),
         health_end=summary.get("health_end"),
+        episode_return=summary.get("return"),
         damage_by_source=by_source,
         death=death_from_summary(summary),
         error=summary.get("error"),
@@ -160,10 +162,22 @@ def _summary(rows: Sequence[Row], requested: int | None = None, name_maps: bool 
         "outcomes": dict(Counter(r.outcome for r in rows).most_common()),
         "deaths_by_source": dict(deaths.most_common()),
         "damage_taken_by_source": {k: round(v, 1) for k, v in damage.most_common()},
+        "return": return_statistics([r.episode_return for r in rows]),
         "audited": len(audited),
         "audit_failed_seeds": [_failed(r, name_maps) for r in sorted(audited, key=_order) if not r.audit_passed],
         "engine_failed_seeds": [_failed(r, name_maps) for r in sorted(rows, key=_order) if r.outcome == ENGINE_FAILED],
     }
+
+
+def return_statistics(values: Sequence[float | None]) -> dict[str, Any] | None:
+    """Mean and spread of the episodes' returns (the scenario's own reward); None when no episode
+    counted one. `sd` is the sample standard deviation (n − 1), `sem` the standard error of the mean."""
+    values = [float(v) for v in values if v is not None]
+    if not values:
+        return None
+    sd = statistics.stdev(values) if len(values) > 1 else 0.0
+    return {"n": len(values), "mean": round(statistics.fmean(values), 3), "sd": round(sd, 3),
+            "sem": round(sd / len(values) ** 0.5, 3), "min": min(values), "max": max(values)}
 
 
 def _median(values) -> float | None:
@@ -174,15 +188,22 @@ def _median(values) -> float | None:
 # --- text ----------------------------------------------------------------------------------------
 
 COLUMNS = ("seed", "outcome", "game s", "kills (map)", "dealt", "taken", "on target", "audit", "cause of death / error")
-RIGHT = {"seed", "game s", "kills (map)", "dealt", "taken", "on target"}
+RETURN_COLUMN = "return"
+RIGHT = {"seed", "game s", "kills (map)", "dealt", "taken", "on target", RETURN_COLUMN}
 
 
 def format_table(rows: Sequence[Row]) -> str:
     """One line per episode, in seed order (map by map, with a map column, when there are several),
     under a header; columns sized to their contents."""
     several = bool(_maps(rows))
-    columns = (("map",) if several else ()) + COLUMNS
-    cells = [columns] + [((r.map or "",) if several else ()) + _cells(r) for r in sorted(rows, key=_order)]
+    returns = any(r.episode_return is not None for r in rows)
+    columns = (("map",) if several else ()) + COLUMNS[:3] + ((RETURN_COLUMN,) if returns else ()) + COLUMNS[3:]
+
+    def line(r: Row) -> tuple[str, ...]:
+        cells = _cells(r)
+        return ((r.map or "",) if several else ()) + cells[:3] + ((_number(r.episode_return, 2),) if returns else ()) + cells[3:]
+
+    cells = [columns] + [line(r) for r in sorted(rows, key=_order)]
     widths = [max(len(line[i]) for line in cells) for i in range(len(columns))]
     out = []
     for line in cells:
@@ -229,6 +250,10 @@ def format_summary(summary: Mapping[str, Any]) -> str:
         f"{_seconds(summary['median_game_time_all_s'])} over all that ran"
     )
     lines.append("outcomes: " + (", ".join(f"{c} {o}" for o, c in summary["outcomes"].items()) or "none"))
+    ret = summary.get("return")
+    if ret:
+        lines.append(f"return (the scenario's reward): mean {ret['mean']:.2f}, sd {ret['sd']:.2f} "
+                     f"(± {ret['sem']:.2f} s.e.) over {ret['n']} episodes, range {ret['min']:g} to {ret['max']:g}")
     deaths = summary["deaths_by_source"]
     lines.append("deaths by attributed source: " + (", ".join(f"{s} {c}" for s, c in deaths.items()) or "none"))
     taken = summary["damage_taken_by_source"]

@@ -19,7 +19,7 @@ from pathlib import Path
 
 from vdsg.bench.runner import episodes_for, run_bench
 from vdsg.bench.table import ENGINE_FAILED, format_summary, format_table, progress_line, report_json, summarise
-from vdsg.commands.play import add_engine_arguments, config_from
+from vdsg.commands.play import add_engine_arguments, config_from, learn_into
 from vdsg.console import Console
 from vdsg.engines.base import Outcome
 from vdsg.errors import VdsgError
@@ -29,7 +29,7 @@ from vdsg.session import RunConfig, build_run
 NAME = "bench"
 HELP = "play many seeds (and maps) in parallel; audit every record; a table of outcomes, deaths and a summary"
 
-RAN = {Outcome.EXIT_REACHED.value, Outcome.DIED.value, Outcome.TIMED_OUT.value}
+RAN = {Outcome.EXIT_REACHED.value, Outcome.DIED.value, Outcome.TIMED_OUT.value, Outcome.SCENARIO_ENDED.value}
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -73,6 +73,9 @@ def run(args: argparse.Namespace) -> int:
         "seeds": seeds, "maps": maps or [config.map], "workers": workers, "out": str(out_dir), "interrupted": result.interrupted,
         "wall_s": round(time.perf_counter() - started, 1),
     }
+    if args.memory:
+        # Learned here in the driver, from the records the workers wrote: one writer of the file.
+        learn_into(args.memory, sorted(r.record for r in result.rows if r.record and r.outcome in RAN))
     report = report_json(result.rows, summary, meta)
     _save(out_dir / "bench.json", report)
     if args.json:

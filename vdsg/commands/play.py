@@ -16,6 +16,8 @@ from vdsg.intake import preflight_orders
 from vdsg.record import default_path
 from vdsg.session import ACTORS, ENGINES, RunConfig, build_run
 
+DEFAULT_TIMEOUT_S = 180.0
+
 NAME = "play"
 HELP = "play one episode with standing orders; speak in sentences; write an auditable record"
 
@@ -23,6 +25,7 @@ EXIT_CODES = {
     Outcome.EXIT_REACHED.value: 0,
     Outcome.DIED.value: 0,
     Outcome.TIMED_OUT.value: 0,
+    Outcome.SCENARIO_ENDED.value: 0,
     Outcome.INTERRUPTED.value: 130,
     Outcome.ENGINE_FAILED.value: 3,
 }
@@ -31,15 +34,17 @@ EXIT_CODES = {
 def add_engine_arguments(parser: argparse.ArgumentParser) -> None:
     """The engine options `play` and `bench` share."""
     parser.add_argument("--engine", choices=ENGINES, default="doom")
+    parser.add_argument("--scenario", metavar="NAME|PATH", help="DOOM: a ViZDoom scenario, by name (`deathmatch`, `basic`, ...: the .cfg files the vizdoom package ships) or a path to a .cfg; its buttons, time-out, rewards, WAD and map are its own")
     parser.add_argument("--iwad", metavar="PATH", help="your own DOOM1.WAD / DOOM.WAD / DOOM2.WAD (default: Freedoom's freedoom1.wad shipped with vizdoom)")
     parser.add_argument("--wad", metavar="PATH", action="append", default=[], help="a PWAD to add (repeatable)")
     parser.add_argument("--map", help="DOOM: E1M1 (default) or MAP01; Wolfenstein: 1 (default), 2, ...")
     parser.add_argument("--skill", type=int, help="DOOM 1..5 (default 3); Wolfenstein 0..3 (default 2)")
     parser.add_argument("--resolution", help="DOOM: 320x240 (default) or 640x480")
     parser.add_argument("--data", metavar="DIR", help="Wolfenstein: a folder with your own MAPHEAD/GAMEMAPS/VSWAP")
-    parser.add_argument("--actor", choices=ACTORS, default="rules", help="who proposes goals (default: the rule policy)")
+    parser.add_argument("--actor", choices=ACTORS, default="rules", help="who proposes goals (default: the rule policy; memory: the rules with the evidence memory of --memory)")
+    parser.add_argument("--memory", metavar="PATH", help="the evidence memory file the memory actor consults and learns into after the run (created when missing)")
     parser.add_argument("--order", action="append", default=[], metavar="TEXT", help="a standing order, e.g. 'hold fire' (repeatable)")
-    parser.add_argument("--timeout", type=float, default=180.0, metavar="SECONDS", help="game-time limit (default 180)")
+    parser.add_argument("--timeout", type=float, metavar="SECONDS", help=f"game-time limit (default {DEFAULT_TIMEOUT_S:g}; with --scenario, the scenario's own)")
     parser.add_argument("--no-eye", action="store_true", help="do not run the eye (the engine's own state still decides)")
 
 
@@ -58,8 +63,15 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def config_from(args: argparse.Namespace, seed: int | None = None) -> RunConfig:
     """The RunConfig of the command line; a time limit that is not a positive number of seconds,
     or a negative seed, is refused here (one line, exit 2) before any engine starts."""
-    if not (math.isfinite(args.timeout) and args.timeout > 0):
+    if args.timeout is not None and not (math.isfinite(args.timeout) and args.timeout > 0):
         raise VdsgError(f"--timeout must be a positive number of seconds, not `{args.timeout:g}`")
+    if args.actor == "memory" and not args.memory:
+        raise VdsgError("--actor memory needs --memory PATH (the file is created when it does not exist)")
+    if args.memory and args.actor != "memory":
+        raise VdsgError(f"--memory is for --actor memory, not `{args.actor}`")
+    if args.scenario is not None and args.engine != "doom":
+        raise VdsgError("--scenario is a DOOM option: ViZDoom's scenarios run on the DOOM engine")
+    timeout = args.timeout if args.timeout is not None else (None if args.scenario else DEFAULT_TIMEOUT_S)
     chosen = args.seed if seed is None else seed
     if chosen < 0:
         raise VdsgError(f"--seed must not be negative, not `{chosen}`")
@@ -67,8 +79,8 @@ def config_from(args: argparse.Namespace, seed: int | None = None) -> RunConfig:
         raise VdsgError("--resolution is a DOOM option; the Wolfenstein engine renders Wolf3D's 320x200 view")
     return RunConfig(
         engine=args.engine, iwad=args.iwad, pwads=tuple(args.wad), map=args.map, skill=args.skill,
-        resolution=args.resolution or RunConfig.resolution, seed=chosen, timeout_s=args.timeout,
-        actor=args.actor, orders=tuple(args.order), data_dir=args.data, visible=getattr(args, "visible", False),
+        resolution=args.resolution or RunConfig.resolution, seed=chosen, timeout_s=timeout,
+        actor=args.actor, scenario=args.scenario, memory=args.memory, orders=tuple(args.order), data_dir=args.data, visible=getattr(args, "visible", False),
         eye=not args.no_eye,
     )
 
@@ -95,7 +107,26 @@ def run(args: argparse.Namespace) -> int:
         summary = built.play()
     finally:
         signal.signal(signal.SIGTERM, previous)
+    if args.memory and summary.get("outcome") != Outcome.ENGINE_FAILED.value:
+        learn_into(args.memory, [record_path])
     return EXIT_CODES.get(summary["outcome"], 1)
+
+
+def learn_into(memory_path: str, records) -> None:
+    """Learn the records into the memory file (created when missing) and save it; one line said."""
+    from vdsg.session import load_memory
+
+    memory = load_memory(memory_path)
+    episodes = decisions = encounters = 0
+    for record in records:
+        learned = memory.learn_from_record(record)
+        episodes += learned.episodes
+        decisions += learned.decisions
+        encounters += learned.encounters
+    memory.save(memory_path)
+    line = (f"memory: learned {encounters} encounters ({decisions} decisions, {episodes} episodes) "
+            f"into `{memory_path}`")
+    print(line, file=sys.stderr, flush=True)
 
 
 def _terminate(signum, frame) -> None:
