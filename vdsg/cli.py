@@ -23,6 +23,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "play",
     "audit",
     "bench",
+    "compare",
     "calibrate",
 )
 
