@@ -52,7 +52,6 @@ class Row:
     damage_taken: float | None = None
     shots_on_target: float | None = None
     health_end: float | None = None
-    episode_return: float | None = None  # the scenario's own reward over the episode, where it counts one
     damage_by_source: dict[str, float] = field(default_factory=dict)
     death: Death | None = None
     error: str | None = None
@@ -62,6 +61,7 @@ class Row:
     audit: str | None = None
     wall_s: float | None = None
     map: str | None = None  # set when the bench plays several maps
+    episode_return: float | None = None  # the scenario's own reward over the episode, where it counts one
 
     @property
     def cleared(self) -> bool:

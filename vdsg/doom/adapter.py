@@ -4,7 +4,7 @@ The embedded default is Freedoom's `freedoom1.wad`, shipped inside the vizdoom p
 skill 3. A user's own IWAD is taken with `iwad`, PWADs with `pwads`. A ViZDoom scenario
 (`scenario`, vdsg/doom/scenario.py) is loaded by ViZDoom itself: its buttons, time-out, living
 reward, death penalty and skill are the scenario's, its reward is counted (`return`), and the
-runtime's buttons the scenario lacks are never pressed (docs/doom.md, "Scenarios"). Every
+runtime's buttons the scenario lacks are never pressed (docs/doom.md §6). Every
 configuration error is found before the engine starts and raised as a one-line WadError / EngineError.
 """
 
@@ -103,7 +103,8 @@ RUNTIME_BUTTONS: tuple[tuple[Button, str], ...] = (
 )
 TURN_DELTA = "TURN_LEFT_RIGHT_DELTA"  # an exact turn, degrees per tic
 # DOOM's keyboard turn (G_BuildTiccmd's angleturn): 640 of 65536 angle units per tic at walking
-# pace, the rate a held TURN_LEFT/TURN_RIGHT turns at when a scenario has no exact-turn button.
+# pace, 3.516°/tic as measured (docs/doom.md §1.6): the rate a held TURN_LEFT/TURN_RIGHT turns at,
+# used when a scenario has no exact-turn button.
 KEY_TURN_DEG_PER_TIC = 640 * 360.0 / 65536
 
 
