@@ -24,6 +24,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "audit",
     "keygen",
     "bench",
+    "compare",
     "calibrate",
     "view",
     "report",
