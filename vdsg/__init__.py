@@ -56,6 +56,9 @@ _EXPORTS: dict[str, str] = {
     "FakeDetail": "vdsg.engines.fake",
     "Thing": "vdsg.engines.fake",
     "FAKE_UNITS": "vdsg.engines.fake",
+    # a Gymnasium learner at the button level, under the orders (ViZDoom's own environments)
+    "UnderOrders": "vdsg.doom.gymnasium_wrapper",
+    "make_under_orders": "vdsg.doom.gymnasium_wrapper",
     # the record and its audit
     "RecordWriter": "vdsg.record",
     "default_path": "vdsg.record",

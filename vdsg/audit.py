@@ -41,6 +41,8 @@ class AuditReport:
     has_summary: bool = False
     head: str | None = None  # SHA-256 of the last line, when the chain holds to the end
     notes: list[str] = field(default_factory=list)
+    # From the header, for button-level lines: the engine's buttons → the contract buttons they act as.
+    acts_as: dict[str, list[str]] | None = field(default=None, repr=False)
 
     @property
     def passed(self) -> bool:
@@ -104,11 +106,16 @@ def _check_entry(entry: dict[str, Any], number: int, report: AuditReport) -> Non
     if number == 1:
         if kind != "header" or entry.get("format") != FORMAT:
             raise _Bad(f"the first line is not a `{FORMAT}` header")
+        if "acts_as" in entry:
+            report.acts_as = {str(k): list(v) for k, v in dict(entry["acts_as"]).items()}
         return
     if report.has_summary:
         raise _Bad("a line after the summary")
     if kind == "decision":
         _check_decision(entry)
+        report.decisions += 1
+    elif kind == "action":
+        _check_action(entry, report.acts_as)
         report.decisions += 1
     elif kind in ("intake", "note"):
         report.events += 1
@@ -146,3 +153,34 @@ def _check_decision(d: dict[str, Any]) -> None:
     leaked = [name for name, on, gone in zip(pressed_names(tuple([True] * len(final))), final, admission.removed) if on and gone]
     if leaked:  # INVARIANT: l_final_mask — cannot happen when the line above holds
         raise _Bad(f"removed buttons reached the engine: {leaked}")
+
+
+def _check_action(d: dict[str, Any], acts_as: dict[str, list[str]] | None) -> None:
+    """A button-level step: receipts and A(s) from the atoms, the mask from the requested buttons,
+    and every engine button sent acting only as contract buttons the mask left pressed."""
+    if acts_as is None:
+        raise _Bad("a button-level line in a record whose header has no `acts_as` table")
+    atoms = Atoms.from_json(d["atoms"])
+    orders = [order_from_json(o) for o in d["orders"]]
+    admission = admit(atoms, orders)
+    if goals_from_names(d["A"]) != admission.admissible:
+        raise _Bad(f"A(s) recorded as {d['A']} but the atoms give {goal_names(admission.admissible)}")
+    recorded = [(r["order"], r["status"], r.get("reason")) for r in d["receipts"]]
+    expected = [(r.order, r.status.value, r.reason) for r in admission.receipts]
+    if recorded != expected:
+        raise _Bad(f"receipts recorded as {recorded} but the preconditions give {expected}")
+    if list(d["removed"]) != pressed_names(admission.removed):
+        raise _Bad(f"removed buttons recorded as {d['removed']} but the orders give {pressed_names(admission.removed)}")
+    masked = mask_command(command_from_json(d["buttons"]), atoms, orders)
+    if pressed_names(masked.pressed) != list(d["masked"]["pressed"]):
+        raise _Bad(f"buttons after the mask recorded as {d['masked']} but the mask gives {pressed_names(masked.pressed)}")
+    unknown = [b for b in d["sent"] if b not in acts_as]
+    if unknown:
+        raise _Bad(f"sent button `{unknown[0]}` is not in the header's `acts_as` table")
+    sent_as = sorted({c for b in d["sent"] for c in acts_as[b]})
+    if sent_as != sorted(d["sent_as"]):
+        raise _Bad(f"the sent buttons act as {sent_as}, not {sorted(d['sent_as'])} as recorded")
+    allowed = set(pressed_names(masked.pressed))
+    leaked = [c for c in sent_as if c not in allowed]
+    if leaked:
+        raise _Bad(f"buttons the mask did not leave reached the engine: {leaked}")

@@ -121,3 +121,31 @@ def command_from_json(data: Mapping[str, Any]) -> ButtonVector:
 def replay_command(line: Mapping[str, Any], atoms: Atoms, orders: Sequence[Order]) -> MaskedCommand:
     """The command a decision line says to execute: its actuator buttons, parsed back and masked."""
     return mask_command(command_from_json(line["buttons"]), atoms, orders)
+
+
+# --- button-level steps (a learner that acts on buttons, not goals) -------------------------------
+
+
+def action_line(n: int, tic: int, atoms: Atoms, standing: Sequence[Any], admission: Admission,
+                requested: ButtonVector, masked: MaskedCommand, sent: Sequence[str], sent_as: Sequence[str]) -> dict:
+    """The record line of one button-level step: what was asked, what the mask leaves, what was sent.
+
+    `standing` holds the standing orders (with `.order`, `.id`, `.text`); `masked` is
+    `mask_command(requested, atoms, orders)` (the caller has it already); `sent` names the engine's
+    own buttons that reached it and `sent_as` the contract buttons they act as (the header's
+    `acts_as` table maps one to the other, so the audit can recompute it).
+    """
+    return {
+        "type": "action",
+        "n": n,
+        "tic": tic,
+        "atoms": atoms.to_json(),
+        "A": goal_names(admission.admissible),
+        "orders": [order_to_json(s.order, s.id, s.text) for s in standing],
+        "receipts": [r.to_json() for r in admission.receipts],
+        "removed": pressed_names(admission.removed),
+        "buttons": command_to_json(requested),
+        "masked": command_to_json(masked),
+        "sent": list(sent),
+        "sent_as": list(sent_as),
+    }

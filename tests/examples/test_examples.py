@@ -12,6 +12,8 @@ import pytest
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 SCRIPTS = sorted(p.name for p in EXAMPLES.glob("*.py"))
+# Examples on ViZDoom's own Gymnasium environments, not on a vdsg run: each has its own test below.
+GYMNASIUM = {"gymnasium_random.py"}
 
 
 def run_example(name: str, *args: str, cwd: Path) -> subprocess.CompletedProcess:
@@ -82,7 +84,7 @@ def test_record_audit_on_the_fake_engine(tmp_path):
 
 
 @pytest.mark.engine
-@pytest.mark.parametrize("name", SCRIPTS)
+@pytest.mark.parametrize("name", [n for n in SCRIPTS if n not in GYMNASIUM])
 def test_each_example_runs_on_doom(tmp_path, name):
     out = run_example(name, "--timeout", "4", cwd=tmp_path).stdout
     assert "outcome: " in out
@@ -92,3 +94,11 @@ def test_each_example_runs_on_doom(tmp_path, name):
         assert "executed goals outside A_O(s): 0" in out
     if name == "record_audit.py":
         assert "audit of the record as written: passed" in out and "FAILED at line" in out
+
+
+@pytest.mark.engine
+def test_gymnasium_random_on_vizdoom_basic(tmp_path):
+    out = run_example("gymnasium_random.py", "--steps", "90", "--record", str(tmp_path / "r.jsonl"), cwd=tmp_path).stdout
+    assert number(r"trigger sent while `hold fire` stood: (\d+)", out) == 0
+    assert number(r"asked for a removed action (\d+) times", out) > 0
+    assert "passed: 90 decisions" in out

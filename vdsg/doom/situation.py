@@ -285,6 +285,13 @@ def _in_hand(v: dict[str, float], carried: set[Weapon]) -> Weapon | None:
     return options[-1] if options else None
 
 
+def carried_and_in_hand(v: dict[str, float]) -> tuple[set[Weapon], Weapon | None]:
+    """The weapons carried and the one in hand, from `WEAPON1`..`WEAPON7` and `SELECTED_WEAPON` (for
+    code that reads ViZDoom's variables without a whole situation report, such as the Gymnasium wrapper)."""
+    carried = {a.weapon for a in _arms({**{k: 0.0 for k in AMMO_CAPACITY}, **v})}
+    return carried, _in_hand(v, carried)
+
+
 def _label_columns(detail: DoomDetail) -> dict[int, tuple[int, int]]:
     return {l.object_id: (l.x, l.x + l.width) for l in detail.labels}
 
