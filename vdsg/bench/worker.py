@@ -14,6 +14,7 @@ from __future__ import annotations
 import io
 import os
 import signal
+import threading
 import time
 from contextlib import contextmanager
 from dataclasses import dataclass, replace
@@ -75,6 +76,9 @@ def init_worker(started_queue: Any, stopping: Any) -> None:
 
 @contextmanager
 def _episode_signals() -> Iterator[None]:
+    if threading.current_thread() is not threading.main_thread():
+        yield  # signal handlers can be set only on the main thread (a host that runs tasks elsewhere)
+        return
     def stop(signum, frame):
         signal.signal(STOP_SIGNAL, signal.SIG_IGN)  # once: the summary and the audit must finish
         raise KeyboardInterrupt

@@ -1,5 +1,5 @@
-"""`vdsg bench`: many seeds (on one map or several) in parallel worker processes, every record
-audited, a table of outcomes.
+"""`vdsg bench`: many seeds (on one map or several) in parallel worker processes, or as Ray tasks
+with `--ray [ADDRESS]`, every record audited on this machine, a table of outcomes.
 
 Exit 0 when every episode ran to an outcome of its own (exit reached, died or timed out) and every
 record passed the audit; 1 when a record failed the audit or an episode was interrupted by its
@@ -17,6 +17,7 @@ import time
 from dataclasses import replace
 from pathlib import Path
 
+from vdsg.bench.ray_runner import connect, run_bench_on_ray
 from vdsg.bench.runner import episodes_for, run_bench
 from vdsg.bench.table import ENGINE_FAILED, format_summary, format_table, progress_line, report_json, summarise
 from vdsg.commands.play import add_engine_arguments, config_from
@@ -29,6 +30,7 @@ from vdsg.session import RunConfig, build_run
 NAME = "bench"
 HELP = "play many seeds (and maps) in parallel; audit every record; a table of outcomes, deaths and a summary"
 
+LOCAL_RAY = ""  # `--ray` given without an address
 RAN = {Outcome.EXIT_REACHED.value, Outcome.DIED.value, Outcome.TIMED_OUT.value}
 
 
@@ -41,6 +43,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--workers", type=int, metavar="N", help="worker processes (default: one per core)")
     parser.add_argument("--out", metavar="DIR", help="where the records go (default runs/bench-<timestamp>/)")
     parser.add_argument("--json", action="store_true", help="print one JSON object with a row per episode and the summary")
+    parser.add_argument("--ray", nargs="?", const=LOCAL_RAY, metavar="ADDRESS",
+                        help="run the episodes as Ray tasks on the cluster at ADDRESS (without one: a local Ray "
+                             "instance with --workers CPUs); needs pip install 'vdsg[cluster]'")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -54,9 +59,16 @@ def run(args: argparse.Namespace) -> int:
     _refuse_existing(episodes, out_dir)
     for m in maps or [config.map]:
         _preflight(replace(config, map=m))
-    _make_dir(out_dir)
     workers = min(args.workers or os.cpu_count() or 1, len(episodes))
-    print(f"bench: {len(episodes)} episodes on {workers} worker(s), records in {out_dir}/", file=sys.stderr, flush=True)
+    address = None if args.ray in (None, LOCAL_RAY) else args.ray
+    if args.ray is not None:
+        connect(address, workers)  # a bad address is one line, before any record is written
+        where = f"the Ray cluster at {address}" if address else f"a local Ray instance ({workers} CPUs)"
+        print(f"bench: {len(episodes)} episodes as Ray tasks on {where}, records in {out_dir}/",
+              file=sys.stderr, flush=True)
+    _make_dir(out_dir)
+    if args.ray is None:
+        print(f"bench: {len(episodes)} episodes on {workers} worker(s), records in {out_dir}/", file=sys.stderr, flush=True)
 
     done = 0
 
@@ -66,11 +78,14 @@ def run(args: argparse.Namespace) -> int:
         print(progress_line(done, len(episodes), row), file=sys.stderr, flush=True)
 
     started = time.perf_counter()
-    result = run_bench(episodes, workers=workers, on_row=progress)
+    if args.ray is None:
+        result = run_bench(episodes, workers=workers, on_row=progress)
+    else:
+        result = run_bench_on_ray(episodes, address=address, workers=workers, on_row=progress)
     summary = summarise(result.rows, requested=result.requested)
     meta = {
         "config": {k: v for k, v in config.to_json().items() if k != "seed"},
-        "seeds": seeds, "maps": maps or [config.map], "workers": workers, "out": str(out_dir), "interrupted": result.interrupted,
+        "seeds": seeds, "maps": maps or [config.map], "workers": workers, "ray": args.ray, "out": str(out_dir), "interrupted": result.interrupted,
         "wall_s": round(time.perf_counter() - started, 1),
     }
     report = report_json(result.rows, summary, meta)
