@@ -156,6 +156,8 @@ class UnderOrders(gymnasium.Wrapper):
         return observation, self._with_mask(info)
 
     def step(self, action: Any):
+        if self._episode == 0:
+            raise EngineError("call reset() before the first step()")
         self._apply_inbox()
         atoms = self._atoms
         key = (self.standing.orders, atoms)
