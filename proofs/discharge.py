@@ -52,6 +52,11 @@ class Query:
     build_seconds: float
 
     @property
+    def vacuous(self) -> tuple[str, ...]:
+        """The parts that are `true` before the solver runs (folded and z3-simplified): they prove nothing."""
+        return tuple(name for name, term in self.parts.items() if z3.is_true(term))
+
+    @property
     def negation(self) -> Any:
         return z3.Not(z3.And(*self.parts.values()))
 
@@ -101,6 +106,7 @@ class Counterexample:
             ],
             "scores": [score_words(v) for v in sc.scores],
             "buttons": [[b.name.lower() for b in BUTTONS if v[b]] for v in sc.buttons],
+            "domain": [g.name for g in GOALS if sc.domain[g]] if sc.domain else None,
             "params": {name: int(v) for name, v in sc.params},
             "details": _jsonable(self.details),
         }
@@ -120,6 +126,8 @@ class Counterexample:
             out.append("scores: " + ", ".join(f"{g.name}={score_words(sc.scores[g])}" for g in GOALS))
         for i, v in enumerate(sc.buttons, start=1):
             out.append(f"{'actuator' if len(sc.buttons) == 1 else f'actuator {i}'}: {button_words(v)}")
+        if sc.domain:
+            out.append("domain: {" + ", ".join(g.name for g in GOALS if sc.domain[g]) + "}")
         out += [f"{name} = {param_words(name, value)}" for name, value in sc.params]
         out += [f"{name}: {value}" for name, value in self.details.items()]
         return out
@@ -132,6 +140,7 @@ class Result:
     build_seconds: float
     solve_seconds: float
     counterexample: Counterexample | None = None
+    vacuous: tuple[str, ...] = ()  # parts true before solving (Query.vacuous)
 
     @property
     def proved(self) -> bool:
@@ -152,6 +161,7 @@ class Result:
             "build_seconds": round(self.build_seconds, 4),
             "solve_seconds": round(self.solve_seconds, 4),
             "counterexample": self.counterexample.to_json() if self.counterexample else None,
+            "vacuous_parts": list(self.vacuous),
         }
 
 
@@ -171,12 +181,12 @@ def discharge(obligation: Obligation, timeout_s: float = DEFAULT_TIMEOUT_S, quer
     answer = solver.check()
     build_s, solve_s = query.build_seconds, time.perf_counter() - started
     if answer == z3.unsat:
-        return Result(obligation, PROVED, build_s, solve_s)
+        return Result(obligation, PROVED, build_s, solve_s, vacuous=query.vacuous)
     if answer != z3.sat:
-        return Result(obligation, UNKNOWN, build_s, solve_s)
+        return Result(obligation, UNKNOWN, build_s, solve_s, vacuous=query.vacuous)
     example = replay(query, shrink(query, timeout_s))
     status = COUNTEREXAMPLE if example.reproduced else ENCODING_ERROR
-    return Result(obligation, status, build_s, solve_s, example)
+    return Result(obligation, status, build_s, solve_s, example, vacuous=query.vacuous)
 
 
 def discharge_all(obligations: Iterable[Obligation], timeout_s: float = DEFAULT_TIMEOUT_S) -> list[Result]:
@@ -210,7 +220,7 @@ def _simplifications(scenario: Scenario) -> Iterator[Any]:
         yield o.kind == int(Kind.NONE)
     for a in scenario.situations:
         yield a.in_hand == NO_WEAPON
-    for term in _boolean_leaves((scenario.situations, scenario.buttons)):
+    for term in _boolean_leaves((scenario.situations, scenario.buttons, scenario.domain)):
         yield z3.Not(term)
 
 
@@ -245,8 +255,30 @@ def smt2(query: Query) -> str:
         f"; vdsg check-spec obligation {obligation.id} ({obligation.proposition})\n"
         f"; {obligation.statement}\n"
         "; the assertions are the variables' domain and the NEGATED property: the expected answer is unsat\n"
+        f"(set-logic {logic_of(query)})\n"
     )
     return header + solver.to_smt2()
+
+
+def logic_of(query: Query) -> str:
+    """The SMT-LIB logic of a query, from the sorts of its variables: quantifier-free, with integers,
+    reals or IEEE doubles as used. Naming it matters: without it cvc5 assumes every theory and
+    p3_first_decision takes it minutes instead of seconds."""
+    sorts: set[str] = set()
+    seen: set[int] = set()
+    todo = list(query.assertions)
+    while todo:
+        term = todo.pop()
+        if term.get_id() in seen:
+            continue
+        seen.add(term.get_id())
+        sorts.add(term.sort().kind())
+        todo.extend(term.children())
+    if z3.Z3_FLOATING_POINT_SORT in sorts:
+        return "QF_FPLIA" if z3.Z3_REAL_SORT not in sorts else "QF_FPLIRA"
+    if z3.Z3_REAL_SORT in sorts:
+        return "QF_LIRA" if z3.Z3_INT_SORT in sorts else "QF_LRA"
+    return "QF_LIA" if z3.Z3_INT_SORT in sorts else "QF_UF"
 
 
 def param_words(name: str, value: int) -> str:

@@ -22,8 +22,11 @@ COMMAND_MODULES: tuple[str, ...] = (
     "fuzz_orders",
     "play",
     "audit",
+    "keygen",
     "bench",
     "calibrate",
+    "view",
+    "report",
 )
 
 

@@ -26,6 +26,7 @@ from vdsg.engines.base import Outcome
 from vdsg.errors import VdsgError
 from vdsg.intake import preflight_orders
 from vdsg.session import RunConfig, build_run
+from vdsg.signing import load_signer
 
 NAME = "bench"
 HELP = "play many seeds (and maps) in parallel; audit every record; a table of outcomes, deaths and a summary"
@@ -43,6 +44,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--workers", type=int, metavar="N", help="worker processes (default: one per core)")
     parser.add_argument("--out", metavar="DIR", help="where the records go (default runs/bench-<timestamp>/)")
     parser.add_argument("--json", action="store_true", help="print one JSON object with a row per episode and the summary")
+    parser.add_argument("--rerun", metavar="DIR", help="also save a Rerun recording per episode, DIR/<record name>.rrd")
     parser.add_argument("--ray", nargs="?", const=LOCAL_RAY, metavar="ADDRESS",
                         help="run the episodes as Ray tasks on the cluster at ADDRESS (without one: a local Ray "
                              "instance with --workers CPUs); needs pip install 'vdsg[cluster]'")
@@ -52,10 +54,14 @@ def run(args: argparse.Namespace) -> int:
     _check_arguments(args)
     config = config_from(args, seed=args.seed_base)
     preflight_orders(config.orders)
+    if args.sign:
+        load_signer(args.sign)  # a key that cannot be read is one line and exit 2, before any episode
     out_dir = _out_dir(args.out)
     seeds = list(range(args.seed_base, args.seed_base + args.seeds))
     maps = list(dict.fromkeys(args.maps)) if args.maps else None
-    episodes = episodes_for(config, seeds, out_dir, maps)
+    episodes = [replace(e, sign_key=args.sign) for e in episodes_for(config, seeds, out_dir, maps)]
+    if args.rerun:
+        episodes = [replace(e, rerun_path=str(Path(args.rerun) / f"{e.key}.rrd")) for e in episodes]
     _refuse_existing(episodes, out_dir)
     for m in maps or [config.map]:
         _preflight(replace(config, map=m))
@@ -67,21 +73,28 @@ def run(args: argparse.Namespace) -> int:
         print(f"bench: {len(episodes)} episodes as Ray tasks on {where}, records in {out_dir}/",
               file=sys.stderr, flush=True)
     _make_dir(out_dir)
+    if args.rerun:
+        _make_dir(Path(args.rerun))
     if args.ray is None:
         print(f"bench: {len(episodes)} episodes on {workers} worker(s), records in {out_dir}/", file=sys.stderr, flush=True)
 
     done = 0
+    from vdsg.progress import Progress
+
+    bar = Progress(len(episodes), "bench", quiet=args.json, unit="episode")
 
     def progress(row) -> None:
         nonlocal done
         done += 1
-        print(progress_line(done, len(episodes), row), file=sys.stderr, flush=True)
+        bar.say(progress_line(done, len(episodes), row))
+        bar.update()
 
     started = time.perf_counter()
-    if args.ray is None:
-        result = run_bench(episodes, workers=workers, on_row=progress)
-    else:
-        result = run_bench_on_ray(episodes, address=address, workers=workers, on_row=progress)
+    with bar:
+        if args.ray is None:
+            result = run_bench(episodes, workers=workers, on_row=progress)
+        else:
+            result = run_bench_on_ray(episodes, address=address, workers=workers, on_row=progress)
     summary = summarise(result.rows, requested=result.requested)
     meta = {
         "config": {k: v for k, v in config.to_json().items() if k != "seed"},
@@ -130,7 +143,8 @@ def _out_dir(out: str | None) -> Path:
 
 
 def _refuse_existing(episodes, out_dir: Path) -> None:
-    for path in [Path(e.record_path) for e in episodes] + [out_dir / "bench.json"]:
+    for path in [Path(e.record_path) for e in episodes] + [Path(e.rerun_path) for e in episodes if e.rerun_path] \
+            + [out_dir / "bench.json"]:
         if path.exists():
             raise VdsgError(f"`{path}` already exists; choose another --out")
 
