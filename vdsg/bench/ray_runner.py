@@ -1,8 +1,9 @@
 """The same episodes as Ray tasks: on a cluster (`vdsg bench --ray ADDRESS`) or a local Ray instance.
 
 Each task plays one episode with the same function a local worker process runs (`run_episode`),
-into a record on the task's own disk, and answers with the row and the record's bytes: nothing
-assumes a shared filesystem. The driver writes each record into the bench's out folder and audits
+into a record on the task's own disk, and answers with the row and the record's bytes (and the Rerun
+recording's, under `--rerun`): nothing assumes a shared filesystem; a signing key (`--sign`) is read
+by the task, so on a cluster it must be at the same path on every node. The driver writes each record into the bench's out folder and audits
 it there, so every row's audit is the driver's own. A task whose worker dies is an `engine failed`
 row. Ctrl-C cancels the tasks not finished and returns the rows finished so far.
 
@@ -77,13 +78,17 @@ def _reachable(address: str) -> None:
         raise VdsgError(f"cannot reach a Ray cluster at `{address}`: {exc.strerror or exc}") from None
 
 
-def _task(play: Player, episode: Episode) -> tuple[Row | None, bytes | None]:
-    """On a Ray worker: play into a record on this node's disk; the row and the record's bytes."""
+def _task(play: Player, episode: Episode) -> tuple[Row | None, bytes | None, bytes | None]:
+    """On a Ray worker: play into a record (and a Rerun recording, when asked) on this node's disk;
+    the row, the record's bytes and the recording's bytes."""
     with tempfile.TemporaryDirectory(prefix="vdsg-ray-") as tmp:
-        local = replace(episode, record_path=str(Path(tmp) / Path(episode.record_path).name))
+        local = replace(episode, record_path=str(Path(tmp) / Path(episode.record_path).name),
+                        rerun_path=str(Path(tmp) / Path(episode.rerun_path).name) if episode.rerun_path else None)
         row = run_episode(play, local)
         path = Path(local.record_path)
-        return row, (path.read_bytes() if path.exists() else None)
+        rerun = Path(local.rerun_path) if local.rerun_path else None
+        return (row, path.read_bytes() if path.exists() else None,
+                rerun.read_bytes() if rerun is not None and rerun.exists() else None)
 
 
 def run_bench_on_ray(
@@ -119,7 +124,7 @@ def run_bench_on_ray(
 def _gather(ray: Any, ref: Any, episode: Episode) -> Row | None:
     """The task's row, its record written on the driver's disk and audited here."""
     try:
-        row, data = ray.get(ref)
+        row, data, recording = ray.get(ref)
     except Exception as exc:  # the worker died, or the task could not be sent or run
         return audit_row(failed_row(episode.seed, f"the Ray task failed: {one_line(exc)}", map=episode.map),
                          episode.record_path)
@@ -128,6 +133,12 @@ def _gather(ray: Any, ref: Any, episode: Episode) -> Row | None:
             Path(episode.record_path).write_bytes(data)
         except OSError as exc:
             return replace(failed_row(episode.seed, f"cannot write the record `{episode.record_path}`: "
+                                                    f"{exc.strerror or exc}", map=episode.map), record=None)
+    if recording is not None and episode.rerun_path:
+        try:
+            Path(episode.rerun_path).write_bytes(recording)
+        except OSError as exc:
+            return replace(failed_row(episode.seed, f"cannot write the recording `{episode.rerun_path}`: "
                                                     f"{exc.strerror or exc}", map=episode.map), record=None)
     if row is None:
         return None
