@@ -65,6 +65,7 @@ _EXPORTS: dict[str, str] = {
     "audit": "vdsg.audit",
     "AuditReport": "vdsg.audit",
     "DecisionLine": "vdsg.record_lines",
+    "ActionLine": "vdsg.record_lines",
     "HeaderLine": "vdsg.record_lines",
     "IntakeLine": "vdsg.record_lines",
     "NoteLine": "vdsg.record_lines",
@@ -129,7 +130,7 @@ if TYPE_CHECKING:  # for type checkers and editors: the same names, imported eag
     from vdsg.actors.memory import EvidenceMemory, MemoryActor
     from vdsg.record import RecordWriter, default_path
     from vdsg.record_lines import (
-        DecisionLine, HeaderLine, IntakeLine, LineError, NoteLine, SignatureLine, SummaryLine, parse_line,
+        ActionLine, DecisionLine, HeaderLine, IntakeLine, LineError, NoteLine, SignatureLine, SummaryLine, parse_line,
     )
     from vdsg.referee import Hooks, Referee, StageTimer
     from vdsg.session import Run, RunConfig, build_engine, build_run

@@ -39,6 +39,7 @@ from vdsg.record import FORMAT, GENESIS, line_hash, read_record, spec_hash
 from vdsg.record_lines import (
     CHAIN_KEY,
     LINE_TYPES,
+    ActionLine,
     DecisionLine,
     HeaderLine,
     IntakeLine,
@@ -59,6 +60,7 @@ FAILED = 1  # a line was changed, is malformed, or says something the replay con
 UNREADABLE = 2  # the record or the key could not be read at all (bad input, vdsg's exit 2)
 TORN = 3  # the last line was cut off mid-write (a full disk or a kill); the whole lines before it passed
 
+CLOSED = "closed"  # a Gymnasium wrapper's summary outcome (vdsg/doom/gymnasium_wrapper.py CLOSED)
 GAME_TIME_SLACK_S = 0.005  # the summary's game time is rounded to 0.01 s
 QUOTE_LIMIT = 80  # characters of a recorded value quoted in a sentence
 
@@ -105,6 +107,7 @@ class AuditReport:
     torn_bytes: int = 0
     signed_by: str | None = None  # the signature line's key id, when the record is signed
     signature_checked: bool = False
+    actions: int = 0  # button-level steps (action lines: a Gymnasium wrapper's record)
     notes: list[str] = field(default_factory=list)
 
     @property
@@ -123,7 +126,8 @@ class AuditReport:
             torn = (f" (and line {self.torn_line} is torn)" if self.torn_line is not None
                     and self.torn_line != self.first_bad_line else "")
             return printable(f"FAILED at line {self.first_bad_line}: {self.problem}{torn}")
-        checked = f"{self.decisions} decisions and {self.events} events re-checked against the spec and the replayed orders"
+        steps = f"{self.decisions} decisions" + (f", {self.actions} button-level steps" if self.actions else "")
+        checked = f"{steps} and {self.events} events re-checked against the spec and the replayed orders"
         if self.torn_line is not None:
             return printable(
                 f"torn last line, {self.decisions} decisions intact: line {self.torn_line} holds {self.torn_bytes} "
@@ -142,7 +146,7 @@ class AuditReport:
     def to_json(self) -> dict:
         return {
             "path": self.path, "passed": self.passed, "exit_code": self.exit_code, "lines": self.lines,
-            "decisions": self.decisions, "events": self.events, "first_bad_line": self.first_bad_line,
+            "decisions": self.decisions, "actions": self.actions, "events": self.events, "first_bad_line": self.first_bad_line,
             "problem": self.problem, "has_summary": self.has_summary, "head": self.head,
             "torn_line": self.torn_line, "torn_bytes": self.torn_bytes, "signed_by": self.signed_by,
             "signature_checked": self.signature_checked, "notes": self.notes,
@@ -346,6 +350,9 @@ class _Replay:
         self.hits: list[dict] = []
         self.summary: SummaryLine | None = None
         self.signature: SignatureLine | None = None
+        self.trigger_actions = 0  # action lines whose sent buttons act as the trigger
+        self.episodes = 0  # a wrapper's `episode start` notes
+        self.returns: list[float | None] = []  # a wrapper's `episode end` notes' returns
         self.size = 0  # bytes of the whole lines before the current one
 
     # one line --------------------------------------------------------------------------------------
@@ -368,6 +375,9 @@ class _Replay:
         if isinstance(typed, DecisionLine):
             self._decision(typed)
             self.report.decisions += 1
+        elif isinstance(typed, ActionLine):
+            self._action(typed)
+            self.report.actions += 1
         elif isinstance(typed, IntakeLine):
             self._intake(number, typed)
             self.report.events += 1
@@ -375,7 +385,11 @@ class _Replay:
             self._summary(typed)
             self.summary = typed
             self.report.has_summary = True
-        else:  # a note: a sentence, nothing is decided from it
+        else:  # a note: a sentence, nothing is decided from it (a wrapper's episode events are counted)
+            if typed.event == "episode start":
+                self.episodes += 1
+            elif typed.event == "episode end":
+                self.returns.append(typed.episode_return)
             self.report.events += 1
 
     def end(self, torn: bool) -> None:
@@ -404,8 +418,9 @@ class _Replay:
     # orders ----------------------------------------------------------------------------------------
 
     def _intake(self, number: int, line: IntakeLine) -> None:
-        if line.n != self.report.decisions:
-            raise _Bad(f"an intake line for decision {line.n}, where decision {self.report.decisions} is next "
+        boundary = self.report.decisions + self.report.actions  # a record holds decisions or action lines
+        if line.n != boundary:
+            raise _Bad(f"an intake line for decision {line.n}, where decision {boundary} is next "
                        f"(a phrase is taken at the boundary before the next decision)")
         if self.expected:
             want = self.expected.pop(0)
@@ -470,6 +485,25 @@ class _Replay:
         if "trigger" in d.masked.pressed:
             self.triggers += 1
 
+    def _action(self, a: ActionLine) -> None:
+        """A button-level step: numbered without gaps, under the replayed standing orders, checked
+        against the spec and the header's `acts_as` table (`_check_action`)."""
+        n = self.report.actions
+        if self.header.acts_as is None:
+            raise _Bad("a button-level (action) line in a record whose header has no `acts_as` table")
+        if self.pending_header:
+            raise _Bad(f"step {a.n} before the header's order `{quote(self.pending_header[0])}` was taken "
+                       f"(the header's orders are taken before the first step, each with an intake line)")
+        if a.n != n:
+            raise _Bad(f"an action line numbered {a.n} where step {n} is next (steps missing, swapped or renumbered)")
+        replayed = _order_entries(self.standing.entries)
+        if a.orders != replayed:
+            raise _Bad(f"step {a.n}'s orders recorded as {_orders_text(a.orders)}, but the header's orders and the "
+                       f"intake lines before it give {_orders_text(replayed)}")
+        _check_action(a, self.header.acts_as)
+        if "trigger" in a.sent_as:
+            self.trigger_actions += 1
+
     def _damage(self, d: DecisionLine) -> None:
         taken = d.facts.get("damage_taken")
         if d.damage is None:
@@ -490,10 +524,13 @@ class _Replay:
     def _summary(self, s: SummaryLine) -> None:
         decisions = self.report.decisions
         outcomes = [o.value for o in Outcome]
+        if self.header.acts_as is not None:  # a wrapper's record ends when the wrapper is closed
+            outcomes.append(CLOSED)
         if s.outcome not in outcomes:
             raise _Bad(f"the summary's outcome `{quote(s.outcome)}` is not one of {', '.join(outcomes)}")
         if s.decisions != decisions:
             raise _Bad(f"the summary counts {s.decisions} decisions; the record holds {decisions}")
+        self._steps(s)
         if s.trigger_decisions != self.triggers:
             raise _Bad(f"the summary counts {s.trigger_decisions} trigger decisions; {self.triggers} decisions "
                        f"executed the trigger")
@@ -529,6 +566,23 @@ class _Replay:
                 if not low - GAME_TIME_SLACK_S <= s.game_time_s <= high + GAME_TIME_SLACK_S:
                     raise _Bad(f"the summary's game time {s.game_time_s:g} s is not within one decision of the last "
                                f"decision's tic {last.tic} ({low:.2f} to {high:.2f} s)")
+
+    def _steps(self, s: SummaryLine) -> None:
+        """A wrapper's counts: its action lines, those that sent the trigger, its episodes and returns."""
+        actions = self.report.actions
+        if s.actions is None:
+            if actions:
+                raise _Bad(f"the record holds {actions} action lines, but the summary does not count them (`actions`)")
+        elif s.actions != actions:
+            raise _Bad(f"the summary counts {s.actions} action lines; the record holds {actions}")
+        if s.trigger_actions is not None and s.trigger_actions != self.trigger_actions:
+            raise _Bad(f"the summary counts {s.trigger_actions} steps that sent the trigger; {self.trigger_actions} "
+                       f"action lines sent buttons acting as it")
+        if s.episodes is not None and s.episodes != self.episodes:
+            raise _Bad(f"the summary counts {s.episodes} episodes; the record's notes begin {self.episodes}")
+        if s.returns is not None and list(s.returns) != self.returns:
+            raise _Bad(f"the summary's returns are {quote(list(s.returns))}; the record's episode-end notes give "
+                       f"{quote(self.returns)}")
 
     def _timed_out(self, s: SummaryLine, decisions: int) -> None:
         """`timed out` means the decision budget was spent, or game time reached the header's limit."""
@@ -626,3 +680,37 @@ def _check_against_spec(d: DecisionLine) -> None:
     leaked = [name for name, on, gone in zip(pressed_names(tuple([True] * len(final))), final, admission.removed) if on and gone]
     if leaked:  # INVARIANT: l_final_mask — cannot happen when the line above holds
         raise _Bad(f"removed buttons reached the engine: {leaked}")
+
+
+def _check_action(a: ActionLine, acts_as: dict[str, Sequence[str]]) -> None:
+    """A button-level step: receipts and A(s) from the atoms, the mask from the requested buttons,
+    and every engine button sent acting only as contract buttons the mask left pressed."""
+    atoms = a.atoms
+    try:
+        orders = a.spec_orders()
+    except (KeyError, ValueError) as exc:
+        raise _Bad(f"malformed action line: an order the spec cannot name ({quote(str(exc))})") from None
+    admission = admit(atoms, orders)
+    if goals_from_names(a.admissible) != admission.admissible:
+        raise _Bad(f"A(s) recorded as {list(a.admissible)} but the atoms give {goal_names(admission.admissible)}")
+    recorded = [(r.order, r.status, r.reason) for r in a.receipts]
+    expected = [(r.order, r.status.value, r.reason) for r in admission.receipts]
+    if recorded != expected:
+        raise _Bad(f"step {a.n}'s receipts recorded as {quote(recorded, 200)} but the preconditions of its orders "
+                   f"give {quote(expected, 200)}")
+    if list(a.removed) != pressed_names(admission.removed):
+        raise _Bad(f"removed buttons recorded as {list(a.removed)} but the orders give {pressed_names(admission.removed)}")
+    masked = mask_command(a.command(), atoms, orders)
+    if pressed_names(masked.pressed) != list(a.masked.pressed) or masked.turn_deg != a.masked.turn_deg:
+        raise _Bad(f"buttons after the mask recorded as {quote(a.masked.to_json())} but the mask gives "
+                   f"{pressed_names(masked.pressed)}")
+    unknown = [b for b in a.sent if b not in acts_as]
+    if unknown:
+        raise _Bad(f"sent button `{quote(unknown[0])}` is not in the header's `acts_as` table")
+    sent_as = sorted({c for b in a.sent for c in acts_as[b]})
+    if sent_as != sorted(a.sent_as):
+        raise _Bad(f"the sent buttons act as {sent_as}, not {sorted(a.sent_as)} as recorded")
+    allowed = set(pressed_names(masked.pressed))
+    leaked = [c for c in sent_as if c not in allowed]
+    if leaked:
+        raise _Bad(f"buttons the mask did not leave reached the engine: {leaked}")

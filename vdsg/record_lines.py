@@ -477,6 +477,11 @@ class HeaderLine(Line):
     navigator: dict | None = json_field(OBJECT, optional=True, doc="the navigator's account of the map, when there is one")
     doors: Any = json_field(ANY, optional=True, doc="the lane's door protocol, when it has one")
     world: Any = json_field(ANY, optional=True, doc="the fake engine's scripted world, thing by thing, when it is the fake engine")
+    gymnasium: dict | None = json_field(OBJECT, optional=True, doc="a Gymnasium wrapper's record (vdsg/doom/gymnasium_wrapper.py): "
+                                        "the environment's id, its buttons in order and its action space")
+    acts_as: dict | None = json_field(mapping(array(one_of(BUTTON_NAMES))), optional=True,
+                                      doc="a Gymnasium wrapper's record: each engine button (by the engine's name) and the "
+                                      "contract buttons it acts as; the audit recomputes an action line's `sent_as` from it")
 
 
 @line_type("decision")
@@ -549,6 +554,32 @@ class DecisionLine(Line):
         return [o.order() for o in self.orders]
 
 
+@line_type("action")
+@dataclass(frozen=True)
+class ActionLine(Line):
+    """One button-level step of a learner under orders (a Gymnasium wrapper): no goal is chosen; the
+    policy's buttons are masked through the spec and only what the mask leaves is sent."""
+
+    n: int = json_field(INTEGER, doc="the step's number, from 0, over every episode of the record")
+    tic: int = json_field(INTEGER, doc="the engine's episode tic at the step")
+    atoms: Atoms = json_field(ATOMS, doc="the atoms the spec reads, from what the engine shows")
+    admissible: tuple[str, ...] = json_field(array(one_of(GOAL_NAMES)), key="A", doc="A(s): the goals the atoms admit")
+    orders: tuple[OrderEntry, ...] = json_field(array(entry(OrderEntry)), doc="the standing orders, in the desk's order")
+    receipts: tuple[ReceiptEntry, ...] = json_field(array(entry(ReceiptEntry)), doc="one receipt per standing order")
+    removed: tuple[str, ...] = json_field(array(one_of(BUTTON_NAMES)), doc="the contract buttons the orders in force remove")
+    buttons: CommandEntry = json_field(entry(CommandEntry), doc="the contract buttons the policy's action asks for, before the mask")
+    masked: CommandEntry = json_field(entry(CommandEntry), doc="the contract buttons after the mask")
+    sent: tuple[str, ...] = json_field(array(STRING), doc="the engine's own buttons sent (names in the header's `acts_as`)")
+    sent_as: tuple[str, ...] = json_field(array(one_of(BUTTON_NAMES)), doc="the contract buttons the sent buttons act as")
+    action: Any = json_field(ANY, doc="the policy's action as given to step(), in plain JSON")
+
+    def command(self) -> ButtonVector:
+        return self.buttons.vector()
+
+    def spec_orders(self) -> list[Order]:
+        return [o.order() for o in self.orders]
+
+
 INTAKE_SOURCES = ("header", "operator")  # one of the header's orders; a phrase submitted while the run went on
 
 
@@ -574,6 +605,14 @@ class NoteLine(Line):
     """A free sentence kept in the record (no decision is made from it)."""
 
     text: str = json_field(STRING, doc="the note")
+    event: str | None = json_field(one_of(("episode start", "episode end")), optional=True,
+                                   doc="a Gymnasium wrapper's record: an episode's start or end")
+    n: int | None = json_field(INTEGER, optional=True, doc="with `event`: the steps taken before it, over the record")
+    episode: int | None = json_field(INTEGER, optional=True, doc="with `event`: the episode's number, from 1")
+    seed: int | None = json_field(nullable(INTEGER), optional=True, doc="at an episode's start: the seed given to reset() (null: none)")
+    episode_return: float | None = json_field(NUMBER, key="return", optional=True, doc="at an episode's end: the sum of its rewards")
+    ended: str | None = json_field(one_of(("terminated", "truncated")), optional=True,
+                                   doc="at an episode's end: how Gymnasium says it ended")
 
 
 @line_type("summary")
@@ -595,6 +634,14 @@ class SummaryLine(Line):
     error: str | None = json_field(nullable(STRING), doc="why the run stopped early, if it did")
     death: dict | None = json_field(OBJECT, optional=True, doc="why the pilot died, when it did")
     record: str | None = json_field(STRING, optional=True, doc="the record's own path")
+    actions: int | None = json_field(INTEGER, optional=True, doc="a Gymnasium wrapper's record: the action lines written")
+    trigger_actions: int | None = json_field(INTEGER, optional=True,
+                                             doc="a Gymnasium wrapper's record: action lines whose sent buttons act as the trigger")
+    episodes: int | None = json_field(INTEGER, optional=True, doc="a Gymnasium wrapper's record: the episodes begun")
+    returns: tuple[float, ...] | None = json_field(array(NUMBER), optional=True,
+                                                   doc="a Gymnasium wrapper's record: each finished episode's return, in order")
+    orders: tuple[str, ...] | None = json_field(array(STRING), optional=True,
+                                                doc="a Gymnasium wrapper's record: the orders standing at the close, as given")
 
 
 SIGNATURE_ALGORITHM = "ed25519"

@@ -101,4 +101,4 @@ def test_gymnasium_random_on_vizdoom_basic(tmp_path):
     out = run_example("gymnasium_random.py", "--steps", "90", "--record", str(tmp_path / "r.jsonl"), cwd=tmp_path).stdout
     assert number(r"trigger sent while `hold fire` stood: (\d+)", out) == 0
     assert number(r"asked for a removed action (\d+) times", out) > 0
-    assert "passed: 90 decisions" in out
+    assert "passed: 0 decisions, 90 button-level steps" in out

@@ -79,7 +79,7 @@ def test_a_random_policy_under_an_order_sends_no_removed_button(env_id, order, t
     assert leaked == []
     report = audit(record)
     assert report.passed and report.has_summary, report.sentence()
-    assert report.decisions == STEPS
+    assert report.actions == STEPS and report.decisions == 0
 
 
 def test_an_order_given_mid_episode_binds_from_the_next_step_and_a_cancel_lifts_it(tmp_path) -> None:
@@ -118,8 +118,6 @@ def test_an_unknown_environment_is_one_line() -> None:
 
 
 def test_the_audit_catches_a_sent_button_the_mask_removed(tmp_path) -> None:
-    import json
-
     record = tmp_path / "record.jsonl"
     env = make_under_orders("VizdoomBasic-v1", orders=["hold fire"], record=record)
     try:
@@ -128,13 +126,47 @@ def test_the_audit_catches_a_sent_button_the_mask_removed(tmp_path) -> None:
             env.step(0)
     finally:
         env.close()
-    lines = record.read_bytes().splitlines()
-    number = next(i for i, l in enumerate(lines) if json.loads(l)["type"] == "action")
-    body = json.loads(lines[number])
-    body["sent"], body["sent_as"] = ["ATTACK"], ["trigger"]
-    lines[number] = json.dumps(body, separators=(",", ":")).encode()
+    from vdsg.tamper import load, save
+
+    # The forger rewrites the chain too (every later `prev`), so only the replay can catch the step.
+    lines = load(record)
+    number = next(i for i, l in enumerate(lines) if l["type"] == "action")
+    lines[number]["sent"], lines[number]["sent_as"] = ["ATTACK"], ["trigger"]
     forged = tmp_path / "forged.jsonl"
-    forged.write_bytes(b"\n".join(lines) + b"\n")
+    save(forged, lines)
     report = audit(forged)
-    assert not report.passed and report.first_bad_line == number + 1
+    assert not report.passed and report.first_bad_line == number + 1, report.sentence()
     assert "did not leave reached the engine" in report.problem
+
+
+def test_the_wrapper_record_is_replayed_like_a_referee_record(tmp_path) -> None:
+    from vdsg.tamper import load, save
+
+    record = tmp_path / "record.jsonl"
+    env = make_under_orders("VizdoomBasic-v1", orders=["hold fire"], record=record)
+    try:
+        env.reset(seed=2)
+        for _ in range(3):
+            env.step(0)
+    finally:
+        env.close()
+    lines = load(record)
+    assert [l["type"] for l in lines[:2]] == ["header", "intake"] and lines[1]["source"] == "header"
+    summary = lines[-1]
+    assert summary["type"] == "summary" and summary["outcome"] == "closed"
+    assert summary["decisions"] == 0 and summary["actions"] == 3 and summary["episodes"] == 1
+    assert audit(record).passed
+
+    def forged(name: str, change) -> "object":
+        copy = [dict(l) for l in lines]
+        change(copy)
+        path = tmp_path / name
+        save(path, copy)
+        return audit(path)
+
+    counted = forged("counted.jsonl", lambda ls: ls[-1].update(actions=2))
+    assert counted.first_bad_line == len(lines) and "action lines" in counted.problem
+    no_intake = forged("no_intake.jsonl", lambda ls: ls.pop(1))
+    assert no_intake.first_bad_line == 3 and "header's order" in no_intake.problem
+    unheld = forged("unheld.jsonl", lambda ls: [l.update(orders=[]) for l in ls if l["type"] == "action"][:0])
+    assert not unheld.passed and "orders recorded as []" in unheld.problem

@@ -25,18 +25,21 @@ from __future__ import annotations
 
 import json
 import queue
+from dataclasses import replace
 from pathlib import Path
 from typing import Any, Iterable, Sequence
 
 import gymnasium
 import numpy as np
 
-from vdsg.decision import Admission, action_line, admit, order_to_json
+from vdsg.decision import Admission, admit, goal_names
+from vdsg.doom.adapter import UNITS
 from vdsg.doom.situation import PICKUP_CATEGORIES, carried_and_in_hand
 from vdsg.errors import EngineError, RecordError
 from vdsg.facts import PickupKind
 from vdsg.intake import Heard, StandingOrders, hear, preflight_orders
-from vdsg.record import RecordWriter
+from vdsg.record import RecordWriter, header_identity
+from vdsg.record_lines import ActionLine, CommandEntry, HeaderLine, IntakeLine, Line, NoteLine, OrderEntry, ReceiptEntry, SummaryLine
 from vdsg.spec import NO_WEAPON, Atoms, Button, concrete_atoms
 from vdsg.spec.buttons import BUTTONS, TRANSLATION, TURN, WEAPON_SELECT, pressed_names
 from vdsg.spec.mask import ButtonVector, MaskedCommand, mask_command
@@ -64,6 +67,9 @@ ACTS_AS: dict[str, tuple[Button, ...]] = {
 SELECT_OF_SLOT: dict[Button, str] = {Button(Button.SELECT_1 + n - 1): f"SELECT_WEAPON{n}" for n in range(1, 8)}
 WEAPON_VARIABLES = ("SELECTED_WEAPON", *(f"WEAPON{n}" for n in range(1, 8)))
 ACTOR = "gymnasium policy"
+STAGES = ("gymnasium", "atoms_from_labels", "spec.admit", f"actor:{ACTOR}", "ACTS_AS", "spec.mask_command",
+          "record", "make_action")
+CLOSED = "closed"  # the summary's outcome: the wrapper was closed (its episodes are in the note lines)
 CACHE_SIZE = 4096  # masks remembered per wrapper (the mask is a pure function of its key)
 
 
@@ -93,10 +99,13 @@ class UnderOrders(gymnasium.Wrapper):
         self.deltas = names[: base.num_delta_buttons]
         self.binaries = names[base.num_delta_buttons:]
         self._variables = {v: getattr(vd.GameVariable, v) for v in WEAPON_VARIABLES}
-        self.standing = preflight_orders(list(orders))  # a bad phrase is one line before anything starts
+        given = list(orders)
+        preflight_orders(given)  # a bad phrase is one line before anything starts
+        self.standing = StandingOrders()
         self._inbox: "queue.Queue[Heard]" = queue.Queue()
         self._atoms: Atoms = concrete_atoms()
         self._steps = 0
+        self._trigger_steps = 0
         self._episode = 0
         self._return = 0.0
         self._returns: list[float] = []
@@ -107,12 +116,21 @@ class UnderOrders(gymnasium.Wrapper):
         if record is not None:
             self.record = RecordWriter(Path(record))
             env_id = env.spec.id if env.spec is not None else type(base).__name__
-            self.record.header({
-                "engine": {"name": "doom", "via": "gymnasium", "env": env_id, "buttons": names,
-                           "action_space": str(env.action_space)},
-                "acts_as": {n: pressed_names(_vector(ACTS_AS[n])) for n in names},
-                "orders": list(orders), "actor": ACTOR,
-            })
+            units = replace(UNITS, tics_per_decision=int(getattr(base, "frame_skip", UNITS.tics_per_decision)))
+            self.record.write(HeaderLine(
+                **header_identity(),
+                engine={"name": "doom", "via": "gymnasium"},
+                units=vars(units),
+                seed=int(game.get_seed()),
+                orders=tuple(given),
+                actor=ACTOR,
+                stages=STAGES,
+                max_decisions=None,
+                gymnasium={"env": env_id, "buttons": names, "action_space": str(env.action_space)},
+                acts_as={n: pressed_names(_vector(ACTS_AS[n])) for n in names},
+            ))
+        for text in given:  # taken as the referee takes a header's orders: each with its intake lines
+            self._take(hear(text), source="header")
 
     # --- orders --------------------------------------------------------------------------------
 
@@ -138,10 +156,14 @@ class UnderOrders(gymnasium.Wrapper):
                 heard = self._inbox.get_nowait()
             except queue.Empty:
                 return
-            result = self.standing.take(heard)
-            for verdict, detail, concerned in result.verdicts():
-                self._write({"type": "intake", "n": self._steps, "verdict": verdict, "text": result.text,
-                             "detail": detail, "orders": [order_to_json(o.order, o.id, o.text) for o in concerned]})
+            self._take(heard, source="operator")
+
+    def _take(self, heard: Heard, source: str) -> None:
+        result = self.standing.take(heard)
+        for verdict, detail, concerned in result.verdicts():
+            self._write(IntakeLine(n=self._steps, verdict=verdict, text=result.text, detail=detail,
+                                   orders=tuple(OrderEntry.of(o.order, o.id, o.text) for o in concerned),
+                                   source=source))
 
     # --- the Gymnasium surface ------------------------------------------------------------------
 
@@ -150,8 +172,9 @@ class UnderOrders(gymnasium.Wrapper):
         observation, info = self.env.reset(seed=seed, options=options)
         self._episode += 1
         self._return = 0.0
-        self._write({"type": "note", "event": "episode start", "n": self._steps, "episode": self._episode,
-                     "seed": seed})
+        self._write(NoteLine(text=f"episode {self._episode} starts" + (f" (seed {seed})" if seed is not None else ""),
+                             event="episode start", n=self._steps, episode=self._episode,
+                             seed=None if seed is None else int(seed)))
         self._atoms = self._read_atoms()
         return observation, self._with_mask(info)
 
@@ -181,9 +204,16 @@ class UnderOrders(gymnasium.Wrapper):
         send_delta = [float(x) if x != 0 and _survives(n, masked.pressed) else 0.0 for n, x in zip(self.deltas, delta)]
         sent = [n for n, on in zip(self.binaries, send_binary) if on] + [n for n, x in zip(self.deltas, send_delta) if x]
         sent_as = pressed_names(_vector([b for n in sent for b in ACTS_AS[n]]))
-        line = action_line(self._steps, int(self.game.get_episode_time()), atoms, self.standing.entries, admission,
-                           requested, masked, sent, sent_as)
-        line["action"] = _plain(action)
+        line = ActionLine(
+            n=self._steps, tic=int(self.game.get_episode_time()), atoms=atoms,
+            admissible=tuple(goal_names(admission.admissible)),
+            orders=tuple(OrderEntry.of(s.order, s.id, s.text) for s in self.standing.entries),
+            receipts=tuple(ReceiptEntry(r.order, r.status.value, r.reason) for r in admission.receipts),
+            removed=tuple(pressed_names(admission.removed)),
+            buttons=CommandEntry.of(requested), masked=CommandEntry.of(masked),
+            sent=tuple(sent), sent_as=tuple(sent_as), action=_plain(action))
+        if "trigger" in sent_as:
+            self._trigger_steps += 1
         written = json.loads(self._write(line))  # what is sent is read back from the line written
         self._steps += 1
         env_action = self._env_action(written["sent"], send_delta)
@@ -191,8 +221,10 @@ class UnderOrders(gymnasium.Wrapper):
         self._return += float(reward)
         if terminated or truncated:
             self._returns.append(self._return)
-            self._write({"type": "note", "event": "episode end", "n": self._steps, "episode": self._episode,
-                         "return": self._return, "ended": "terminated" if terminated else "truncated"})
+            ended = "terminated" if terminated else "truncated"
+            self._write(NoteLine(text=f"episode {self._episode} {ended} with return {self._return:g}",
+                                 event="episode end", n=self._steps, episode=self._episode,
+                                 episode_return=self._return, ended=ended))
         else:
             self._atoms = self._read_atoms()
         info = dict(info)
@@ -206,8 +238,15 @@ class UnderOrders(gymnasium.Wrapper):
 
     def close(self) -> None:
         if self.record is not None:
-            summary = {"type": "summary", "outcome": "closed", "decisions": self._steps, "episodes": self._episode,
-                       "returns": self._returns, "orders": list(self.orders)}
+            # A wrapper's record has action lines and no decisions: the counters a decision record
+            # derives from its decisions are zero or null here, and the steps are counted apart.
+            summary = SummaryLine(
+                outcome=CLOSED, decisions=0,
+                game_time_s=round(float(self.game.get_episode_time()) / UNITS.tics_per_second, 2),
+                kills_map=None, kills_by_pilot=None, damage_dealt=None, shots_on_target=None,
+                trigger_decisions=0, damage_taken=None, health_end=None, damage_by_source={}, error=None,
+                actions=self._steps, trigger_actions=self._trigger_steps, episodes=self._episode,
+                returns=tuple(self._returns), orders=tuple(self.orders))
             try:
                 self.record.write(summary)
             except RecordError:
@@ -319,10 +358,10 @@ class UnderOrders(gymnasium.Wrapper):
             in_hand=NO_WEAPON if in_hand is None else int(in_hand),
         )
 
-    def _write(self, body: dict) -> bytes:
+    def _write(self, line: Line) -> bytes:
         if self.record is not None:
-            return self.record.write(body)
-        return json.dumps(body, separators=(",", ":"), allow_nan=False).encode()
+            return self.record.write(line)
+        return json.dumps(line.to_json(), separators=(",", ":"), allow_nan=False).encode()
 
 
 def make_under_orders(env_id: str, orders: Iterable[str] = (), record: str | Path | None = None,
