@@ -25,8 +25,9 @@ def local_ray():
 
 
 def test_a_small_bench_runs_as_ray_tasks_and_every_record_is_audited_on_the_driver(local_ray, tmp_path, capsys):
-    out = tmp_path / "bench"
-    code = main(["bench", "--engine", "wolf", "--seeds", "2", "--timeout", "3", "--ray", "--out", str(out)])
+    out, recordings = tmp_path / "bench", tmp_path / "rrd"
+    code = main(["bench", "--engine", "wolf", "--seeds", "2", "--timeout", "3", "--ray", "--out", str(out),
+                 "--rerun", str(recordings)])
     captured = capsys.readouterr()
     assert code == 0, captured.err
     table = captured.out.splitlines()
@@ -45,6 +46,8 @@ def test_a_small_bench_runs_as_ray_tasks_and_every_record_is_audited_on_the_driv
         # The worker wrote it in a folder of its own, gone now: the driver holds the only copy.
         written_at = Path(json.loads(record.read_bytes().splitlines()[-1])["record"])
         assert written_at != record and not written_at.parent.exists()
+        # --rerun: the task's recording came back with the record, beside the driver's other recordings.
+        assert (recordings / f"{record.stem}.rrd").stat().st_size > 0
 
 
 @pytest.mark.parametrize("address, words", [
