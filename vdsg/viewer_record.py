@@ -22,7 +22,7 @@ from typing import Any
 
 from vdsg.engines.base import Units
 from vdsg.errors import RecordError
-from vdsg.record_lines import (FORMAT, DecisionLine, HeaderLine, IntakeLine, LineError, NoteLine, SummaryLine,
+from vdsg.record_lines import (FORMAT, ActionLine, DecisionLine, HeaderLine, IntakeLine, LineError, NoteLine, SummaryLine,
                                parse_line)
 import numpy as np
 
@@ -106,8 +106,12 @@ def read_record(path: Path) -> RecordedRun:
             run.notes.append(line)
         elif isinstance(line, SummaryLine):
             run.summary = line
-        else:
+        elif isinstance(line, ActionLine):
+            raise RecordError(f"line {number} of `{path}` is a button-level step (a Gymnasium wrapper's record): "
+                              f"only records of decisions are drawn; `vdsg audit` checks this one")
+        elif isinstance(line, HeaderLine):
             raise RecordError(f"line {number} of `{path}` is a second header")
+        # a signature line seals the record; nothing in it is drawn
     assert run is not None
     run.units  # noqa: B018 - the units are checked here, once, so every reader can rely on them
     return run

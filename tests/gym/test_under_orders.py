@@ -170,3 +170,18 @@ def test_the_wrapper_record_is_replayed_like_a_referee_record(tmp_path) -> None:
     assert no_intake.first_bad_line == 3 and "header's order" in no_intake.problem
     unheld = forged("unheld.jsonl", lambda ls: [l.update(orders=[]) for l in ls if l["type"] == "action"][:0])
     assert not unheld.passed and "orders recorded as []" in unheld.problem
+
+
+def test_view_of_a_wrapper_record_is_one_line_and_exit_2(tmp_path, capsys) -> None:
+    from vdsg.cli import main
+
+    record = tmp_path / "record.jsonl"
+    env = make_under_orders("VizdoomBasic-v1", record=record)
+    try:
+        env.reset(seed=4)
+        env.step(0)
+    finally:
+        env.close()
+    assert main(["view", str(record), "-o", str(tmp_path / "v.rrd")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "button-level step" in err[0]
