@@ -56,12 +56,16 @@ _EXPORTS: dict[str, str] = {
     "FakeDetail": "vdsg.engines.fake",
     "Thing": "vdsg.engines.fake",
     "FAKE_UNITS": "vdsg.engines.fake",
+    # a Gymnasium learner at the button level, under the orders (ViZDoom's own environments)
+    "UnderOrders": "vdsg.doom.gymnasium_wrapper",
+    "make_under_orders": "vdsg.doom.gymnasium_wrapper",
     # the record and its audit
     "RecordWriter": "vdsg.record",
     "default_path": "vdsg.record",
     "audit": "vdsg.audit",
     "AuditReport": "vdsg.audit",
     "DecisionLine": "vdsg.record_lines",
+    "ActionLine": "vdsg.record_lines",
     "HeaderLine": "vdsg.record_lines",
     "IntakeLine": "vdsg.record_lines",
     "NoteLine": "vdsg.record_lines",
@@ -126,7 +130,7 @@ if TYPE_CHECKING:  # for type checkers and editors: the same names, imported eag
     from vdsg.actors.memory import EvidenceMemory, MemoryActor
     from vdsg.record import RecordWriter, default_path
     from vdsg.record_lines import (
-        DecisionLine, HeaderLine, IntakeLine, LineError, NoteLine, SignatureLine, SummaryLine, parse_line,
+        ActionLine, DecisionLine, HeaderLine, IntakeLine, LineError, NoteLine, SignatureLine, SummaryLine, parse_line,
     )
     from vdsg.referee import Hooks, Referee, StageTimer
     from vdsg.session import Run, RunConfig, build_engine, build_run

@@ -1,5 +1,5 @@
-"""`vdsg bench`: many seeds (on one map or several) in parallel worker processes, every record
-audited, a table of outcomes.
+"""`vdsg bench`: many seeds (on one map or several) in parallel worker processes, or as Ray tasks
+with `--ray [ADDRESS]`, every record audited on this machine, a table of outcomes.
 
 Exit 0 when every episode ran to an outcome of its own (exit reached, died or timed out) and every
 record passed the audit; 1 when a record failed the audit or an episode was interrupted by its
@@ -17,6 +17,7 @@ import time
 from dataclasses import replace
 from pathlib import Path
 
+from vdsg.bench.ray_runner import connect, run_bench_on_ray
 from vdsg.bench.runner import episodes_for, run_bench
 from vdsg.bench.table import ENGINE_FAILED, format_summary, format_table, progress_line, report_json, summarise
 from vdsg.commands.play import add_engine_arguments, config_from, learn_into
@@ -31,6 +32,7 @@ from vdsg.signing import load_signer
 NAME = "bench"
 HELP = "play many seeds (and maps) in parallel; audit every record; a table of outcomes, deaths and a summary"
 
+LOCAL_RAY = ""  # `--ray` given without an address
 RAN = {Outcome.EXIT_REACHED.value, Outcome.DIED.value, Outcome.TIMED_OUT.value, Outcome.SCENARIO_ENDED.value}
 
 
@@ -44,6 +46,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--out", metavar="DIR", help="where the records go (default a new folder runs/bench-<timestamp>-<pid>-<random>/)")
     parser.add_argument("--json", action="store_true", help="print one JSON object with a row per episode and the summary")
     parser.add_argument("--rerun", metavar="DIR", help="also save a Rerun recording per episode, DIR/<record name>.rrd")
+    parser.add_argument("--ray", nargs="?", const=LOCAL_RAY, metavar="ADDRESS",
+                        help="run the episodes as Ray tasks on the cluster at ADDRESS (without one: a local Ray "
+                             "instance with --workers CPUs); needs pip install 'vdsg[cluster]'")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -66,6 +71,11 @@ def run(args: argparse.Namespace) -> int:
         _refuse_existing(planned(out_dir), out_dir)
     for m in maps or [config.map]:
         _preflight(replace(config, map=m))
+    count = len(seeds) * len(maps or [config.map])
+    workers = min(args.workers or os.cpu_count() or 1, count)
+    address = None if args.ray in (None, LOCAL_RAY) else args.ray
+    if args.ray is not None:
+        connect(address, workers)  # a bad address is one line, before any record or folder is made
     if args.out is not None:
         _make_dir(out_dir)
     else:
@@ -73,8 +83,13 @@ def run(args: argparse.Namespace) -> int:
     episodes = planned(out_dir)
     if args.rerun:
         _make_dir(Path(args.rerun))
-    workers = min(args.workers or os.cpu_count() or 1, len(episodes))
-    print(printable(f"bench: {len(episodes)} episodes on {workers} worker(s), records in {out_dir}/"), file=sys.stderr, flush=True)
+    if args.ray is not None:
+        where = f"the Ray cluster at {address}" if address else f"a local Ray instance ({workers} CPUs)"
+        print(printable(f"bench: {len(episodes)} episodes as Ray tasks on {where}, records in {out_dir}/"),
+              file=sys.stderr, flush=True)
+    else:
+        print(printable(f"bench: {len(episodes)} episodes on {workers} worker(s), records in {out_dir}/"),
+              file=sys.stderr, flush=True)
 
     done = 0
     from vdsg.progress import Progress
@@ -89,11 +104,14 @@ def run(args: argparse.Namespace) -> int:
 
     started = time.perf_counter()
     with bar:
-        result = run_bench(episodes, workers=workers, on_row=progress)
+        if args.ray is None:
+            result = run_bench(episodes, workers=workers, on_row=progress)
+        else:
+            result = run_bench_on_ray(episodes, address=address, workers=workers, on_row=progress)
     summary = summarise(result.rows, requested=result.requested)
     meta = {
         "config": {k: v for k, v in config.to_json().items() if k != "seed"},
-        "seeds": seeds, "maps": maps or [config.map], "workers": workers, "out": str(out_dir), "interrupted": result.interrupted,
+        "seeds": seeds, "maps": maps or [config.map], "workers": workers, "ray": args.ray, "out": str(out_dir), "interrupted": result.interrupted,
         "wall_s": round(time.perf_counter() - started, 1),
     }
     if args.memory:
