@@ -45,7 +45,7 @@ def assert_one_line_error(result, *words: str) -> str:
 @pytest.mark.parametrize("limit", ["-5", "0", "nan", "inf"])
 def test_a_time_limit_that_is_not_a_positive_number_is_one_line_and_exit_2(tmp_path, limit):
     result = vdsg_cli("play", "--timeout", limit, cwd=tmp_path)
-    assert_one_line_error(result, "--timeout must be a positive number of seconds", f"`{limit}`")
+    assert_one_line_error(result, "--timeout must be from", "(one decision)", f"`{limit}`")
     assert not (tmp_path / "runs").exists()
 
 
@@ -75,7 +75,8 @@ def test_bad_play_input_is_one_line_and_exit_2(tmp_path, args, words):
 def test_corrupt_wad_is_one_line_and_exit_2(tmp_path, make, flag):
     wad = make(tmp_path)
     result = vdsg_cli("play", flag, str(wad), *SHORT, cwd=tmp_path)
-    assert_one_line_error(result, "not a readable WAD", f"`{wad}`")
+    assert_one_line_error(result, f"`{wad}`")
+    assert "is not a WAD" in result.stderr or "is corrupt" in result.stderr, result.stderr
 
 
 def test_audit_of_a_missing_record_is_one_line_and_exit_2(tmp_path):

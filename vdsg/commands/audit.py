@@ -56,7 +56,7 @@ def run(args: argparse.Namespace) -> int:
     total = len(args.records)
     failed = sum(r.exit_code == FAILED for r in reports)
     torn = sum(r.exit_code == TORN for r in reports)
-    if unreadable:
+    if unreadable and total > 1:  # one path: its own line said it all
         print(f"vdsg: {unreadable} of {total} record(s) could not be read", file=sys.stderr)
     if failed:
         print(f"vdsg: {failed} of {total} record(s) failed the audit", file=sys.stderr)

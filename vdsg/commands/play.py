@@ -144,12 +144,14 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _drop_empty_folder(record_path: Path, made: bool) -> None:
-    """The run folder made for a run that never started is removed again (only if still empty)."""
+    """The run folder made for a run that never started is removed again, and the runs folder
+    above it when that is left empty too (only folders that are empty go: nothing is lost)."""
     if made:
-        try:
-            record_path.parent.rmdir()
-        except OSError:
-            pass
+        for folder in (record_path.parent, record_path.parent.parent):
+            try:
+                folder.rmdir()
+            except OSError:
+                return
 
 
 def learn_into(memory_path: str, records) -> None:

@@ -100,7 +100,7 @@ class LevelPlanner:
         self.machinery = Machinery(doom_map, skill)
         self.regions = Regions(self.machinery, skill, body)
         self.map = doom_map
-        start = doom_map.player_start()
+        start = doom_map.spawn_start()  # player 1, or a deathmatch-only map's first start
         self.start_point = (start.x, start.y)
         self.start_cells = self.regions.nearest_free(start.x, start.y)
         self.actions = self._actions()
