@@ -15,7 +15,7 @@ $(STAMP): $(BIN)/python pyproject.toml
 	touch $(STAMP)
 
 test: $(STAMP)
-	$(BIN)/python -m pytest -q
+	$(BIN)/python -m pytest -q -n auto
 
 # The main job: one episode of Freedoom E1M1 (skill 3) under a standing order, then its record audited.
 PLAY_ORDER ?= only use the shotgun
