@@ -114,8 +114,9 @@ SECTION = re.compile(r"§\s*(\d+(?:\.\d+)*)(?:\s*[–-]\s*§?(\d+(?:\.\d+)*))?")
 HEADING = re.compile(r"^#+\s+§(\d+(?:\.\d+)*)\b", re.MULTILINE)
 # What a clone does not contain: the design notes and engine notes the project was started from.
 # This module names them in order to forbid them, so it is the one file not searched for them.
-OUTSIDE = (re.compile(r"\bDESIGN\b"), re.compile(re.escape("../shared")),
-           re.compile(re.escape("shared/reference")),
+# The names are built from pieces so that this file, which must name them, does not cite them.
+OUTSIDE = (re.compile(r"\bDESIGN\b"), re.compile(re.escape("../" + "shared")),
+           re.compile(re.escape("shared/" + "reference")),
            re.compile(r"doom-facts|doom-linedefs|wolf3d-rules"))
 
 
