@@ -185,7 +185,7 @@ def test_the_citation_check_catches_a_bad_citation() -> None:
     assert match is not None
     assert [s for pair in SECTION.findall(match["sections"]) for s in pair if s] == ["1.1", "1.3", "5"]
     assert all(any(p.search(t) for p in OUTSIDE) for t in (
-        "see " + "DESIGN §3", "../" + "shared/x.md", "shared/" + "reference/", "doom-" + "facts §2"))
+        "see DESIGN" + " §3", "../" + "shared/x.md", "shared/" + "reference/", "doom-" + "facts §2"))
     assert not any(p.search("by design, the designer's docs/design.md") for p in OUTSIDE)
 
 
