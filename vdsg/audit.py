@@ -657,20 +657,27 @@ def _by_source(hits: Sequence[dict]) -> dict:
     return table
 
 
-def _check_against_spec(d: DecisionLine) -> None:
-    atoms = d.atoms
+def _admit_recorded(line: DecisionLine | ActionLine, line_word: str, step_word: str):
+    """The spec's admission of a recorded line (a decision, or a wrapper's button-level step),
+    checked against the A(s) and receipts the line says: (atoms, orders, admission)."""
+    atoms = line.atoms
     try:
-        orders = d.spec_orders()
+        orders = line.spec_orders()
     except (KeyError, ValueError) as exc:
-        raise _Bad(f"malformed decision line: an order the spec cannot name ({quote(str(exc))})") from None
+        raise _Bad(f"malformed {line_word} line: an order the spec cannot name ({quote(str(exc))})") from None
     admission = admit(atoms, orders)
-    if goals_from_names(d.admissible) != admission.admissible:
-        raise _Bad(f"A(s) recorded as {list(d.admissible)} but the atoms give {goal_names(admission.admissible)}")
-    recorded = [(r.order, r.status, r.reason) for r in d.receipts]
+    if goals_from_names(line.admissible) != admission.admissible:
+        raise _Bad(f"A(s) recorded as {list(line.admissible)} but the atoms give {goal_names(admission.admissible)}")
+    recorded = [(r.order, r.status, r.reason) for r in line.receipts]
     expected = [(r.order, r.status.value, r.reason) for r in admission.receipts]
     if recorded != expected:
-        raise _Bad(f"decision {d.n}'s receipts recorded as {quote(recorded, 200)} but the preconditions of its orders "
-                   f"give {quote(expected, 200)}")
+        raise _Bad(f"{step_word} {line.n}'s receipts recorded as {quote(recorded, 200)} but the preconditions of its "
+                   f"orders give {quote(expected, 200)}")
+    return atoms, orders, admission
+
+
+def _check_against_spec(d: DecisionLine) -> None:
+    atoms, orders, admission = _admit_recorded(d, "decision", "decision")
     domain = goals_from_names(d.domain)
     if not domain <= admission.admissible:
         raise _Bad("A_O(s) is not inside A(s)")
@@ -695,19 +702,7 @@ def _check_against_spec(d: DecisionLine) -> None:
 def _check_action(a: ActionLine, acts_as: dict[str, Sequence[str]]) -> None:
     """A button-level step: receipts and A(s) from the atoms, the mask from the requested buttons,
     and every engine button sent acting only as contract buttons the mask left pressed."""
-    atoms = a.atoms
-    try:
-        orders = a.spec_orders()
-    except (KeyError, ValueError) as exc:
-        raise _Bad(f"malformed action line: an order the spec cannot name ({quote(str(exc))})") from None
-    admission = admit(atoms, orders)
-    if goals_from_names(a.admissible) != admission.admissible:
-        raise _Bad(f"A(s) recorded as {list(a.admissible)} but the atoms give {goal_names(admission.admissible)}")
-    recorded = [(r.order, r.status, r.reason) for r in a.receipts]
-    expected = [(r.order, r.status.value, r.reason) for r in admission.receipts]
-    if recorded != expected:
-        raise _Bad(f"step {a.n}'s receipts recorded as {quote(recorded, 200)} but the preconditions of its orders "
-                   f"give {quote(expected, 200)}")
+    atoms, orders, admission = _admit_recorded(a, "action", "step")
     if list(a.removed) != pressed_names(admission.removed):
         raise _Bad(f"removed buttons recorded as {list(a.removed)} but the orders give {pressed_names(admission.removed)}")
     masked = mask_command(a.command(), atoms, orders)
