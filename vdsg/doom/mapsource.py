@@ -8,6 +8,8 @@ from east, as ViZDoom reports them.
 
 from __future__ import annotations
 
+import pickle
+from collections import OrderedDict
 from typing import Iterable, Sequence
 
 from vdsg.doom.ahead import Ahead, look_ahead
@@ -30,6 +32,12 @@ VISIT_RADIUS_CELLS = 4  # the visited disc around the pilot
 HEIGHTS_EVERY = 4  # decisions between two looks at the live sector heights
 START_SEARCH_CELLS = 2  # how far (cells) to look for another start cell when the pilot's fails
 NOTHING_NEW = Observed()
+# Maps whose source this process has built, newest last, as the bytes of the source before any
+# episode touched it: reading a map, its grid and its level plan costs about a second of CPU on
+# E1M1 and three on E1M2, unpickling a copy about 10 ms. A bench worker or a test process plays
+# one map many times; each episode still gets a source of its own (live heights, USE, progress).
+BUILT_KEEP = 4
+_built: OrderedDict[tuple, bytes] = OrderedDict()
 
 
 class DoomMapSource:
@@ -61,10 +69,10 @@ class DoomMapSource:
     @classmethod
     def from_wad(cls, iwad: str, map_name: str, pwads: Sequence[str] = (), skill: int = 3,
                  body: Body | None = None) -> "DoomMapSource":
-        """Read the map from the IWAD (and PWADs, later ones overriding)."""
+        """Read the map from the IWAD (and PWADs, later ones overriding); see `map_source`."""
         if not 1 <= int(skill) <= 5:
             raise EngineError(f"skill `{skill}` is not between 1 and 5")
-        return cls(load_map(iwad, map_name, pwads), int(skill), body)
+        return map_source(load_map(iwad, map_name, pwads), int(skill), body)
 
     # ----- the episode and its observations ----------------------------------------------------
 
@@ -159,9 +167,25 @@ class DoomMapSource:
         return self.use.decide(x, y, angle_deg, keys_held)
 
 
+def map_source(doom_map: DoomMap, skill: int = 3, body: Body | None = None) -> DoomMapSource:
+    """A fresh source for the map, built once per process for each (map, skill, body) and copied
+    after that. The key is the map's content (DoomMap is a frozen record of tuples), so a WAD
+    edited between two runs is built again."""
+    key = (doom_map, int(skill), body or doom_body())
+    blob = _built.get(key)
+    if blob is not None:
+        _built.move_to_end(key)
+        return pickle.loads(blob)
+    source = DoomMapSource(doom_map, skill, body)
+    _built[key] = pickle.dumps(source, protocol=pickle.HIGHEST_PROTOCOL)
+    while len(_built) > BUILT_KEEP:
+        _built.popitem(last=False)
+    return source
+
+
 def doom_navigator(doom_map: DoomMap, skill: int = 3, body: Body | None = None) -> Navigator:
     """The navigator of one DOOM map."""
-    return Navigator(DoomMapSource(doom_map, skill, body))
+    return Navigator(map_source(doom_map, skill, body))
 
 
 def navigator_from_wad(iwad: str, map_name: str, pwads: Sequence[str] = (), skill: int = 3,
