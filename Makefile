@@ -14,8 +14,10 @@ $(STAMP): $(BIN)/python pyproject.toml
 	$(BIN)/python -m pip install --quiet -e '.[test]'
 	touch $(STAMP)
 
+# Python may keep compiled modules (__pycache__, ignored by git) even where the environment says
+# not to: the suite starts ~200 Python processes, and compiling vdsg afresh in each cost ~0.5 s.
 test: $(STAMP)
-	$(BIN)/python -m pytest -q -n auto
+	env -u PYTHONDONTWRITEBYTECODE $(BIN)/python -m pytest -q -n auto
 
 # The main job: one episode of Freedoom E1M1 (skill 3) under a standing order, then its record audited.
 PLAY_ORDER ?= only use the shotgun
