@@ -1,19 +1,24 @@
 """The logic interface the contract is written over: one spec, evaluated in two worlds (docs/design.md §1).
 
 `BOOL` evaluates on Python booleans and numbers inside the runtime; `Z3` builds solver terms inside
-proofs/. Spec code never branches on a value it was given (it could be symbolic): it calls `lg.ite`,
-and it compares with `==`, `<` and `>`, which mean the same thing on Python integers and on Z3
+proofs/. Spec code never branches on a value it was given (it could be symbolic): it calls `lg.ite`
+(or `lg.cases`, a chain of them on one key), and it compares with `==`, `<` and `>`, which mean the same thing on Python integers and on Z3
 terms. Scores are compared only with `>` (never `==`): on floating point, Z3's `=` holds for
 NaN = NaN where Python's `==` does not.
 """
 
 from __future__ import annotations
 
-from typing import Any, Protocol, Sequence
+from typing import Any, Callable, Mapping, Protocol, Sequence
 
 
 class Logic(Protocol):
-    """The five connectives the spec may use; `lg` is always passed explicitly, never global."""
+    """The connectives the spec may use; `lg` is always passed explicitly, never global.
+
+    `cases(key, cases, default)` is the value of the case whose key equals `key` (else `default`),
+    each value a thunk: `ite(key == k1, v1(), ite(key == k2, v2(), ... default()))`. Concrete
+    evaluation computes only the case that holds; symbolic evaluation builds the whole chain.
+    """
 
     name: str
 
@@ -23,6 +28,7 @@ class Logic(Protocol):
     def or_(self, *xs: Any) -> Any: ...
     def not_(self, x: Any) -> Any: ...
     def ite(self, c: Any, a: Any, b: Any) -> Any: ...
+    def cases(self, key: Any, cases: Mapping[Any, Callable[[], Any]], default: Callable[[], Any]) -> Any: ...
 
 
 class BoolLogic:
@@ -47,6 +53,11 @@ class BoolLogic:
 
     def ite(self, c: Any, a: Any, b: Any) -> Any:
         return a if c else b
+
+    def cases(self, key: Any, cases: Mapping[Any, Callable[[], Any]], default: Callable[[], Any]) -> Any:
+        # The keys are distinct members of one enum, so at most one equals `key`: the chain of
+        # ite's has that case's value, and only that one needs computing.
+        return cases.get(key, default)()
 
 
 class Z3Logic:
@@ -78,6 +89,14 @@ class Z3Logic:
         if isinstance(c, bool):  # a concrete condition inside a symbolic evaluation
             return a if c else b
         return self._z3.If(c, a, b)
+
+    def cases(self, key: Any, cases: Mapping[Any, Callable[[], Any]], default: Callable[[], Any]) -> Any:
+        if isinstance(key, int):  # a concrete key: every condition of the chain is a Python bool,
+            return cases.get(key, default)()  # so the chain's term is that one case's term
+        result = default()
+        for case, value in cases.items():
+            result = self.ite(key == case, value(), result)
+        return result
 
 
 BOOL = BoolLogic()

@@ -89,10 +89,7 @@ def well_formed(lg: Logic, order: Order) -> Any:
 
 
 def _by_kind(lg: Logic, order: Order, cases: dict[Kind, Callable[[], Any]], default: Callable[[], Any]) -> Any:
-    result = default()
-    for kind, value in cases.items():
-        result = lg.ite(order.kind == kind, value(), result)
-    return result
+    return lg.cases(order.kind, cases, default)
 
 
 def slot_of(lg: Logic, weapon: Any) -> Any:

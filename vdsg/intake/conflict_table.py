@@ -5,7 +5,7 @@ conflicts.spec_fingerprint() of the spec it was computed from; a mismatch makes 
 recompute the table at first use, and tests/grammar/test_conflicts.py fail.
 """
 
-FINGERPRINT = "e99a922c9308bcfc19bffd42caed6bd862a1fb6504df001caf4915b7ef97bad1"
+FINGERPRINT = "11de613e0433c243de612825b6a538fc893eab41ac459c48db3f1df6c599f14e"
 
 # (reason, clauses): Reason names which part of spec.consistency.can_be_met the set fails.
 MINIMAL_CONFLICTS: tuple[tuple[str, tuple[str, ...]], ...] = (

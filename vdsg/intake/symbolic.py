@@ -6,7 +6,7 @@ path imports it. z3 itself is imported here, so importing vdsg.intake does not l
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, Callable, Mapping
 
 import z3
 
@@ -56,6 +56,14 @@ class FoldingZ3Logic:
         if isinstance(a, bool) and isinstance(b, bool):
             return a if a == b else (c if a else self._z3.not_(c))
         return self._z3.ite(c, a, b)
+
+    def cases(self, key: Any, cases: Mapping[Any, Callable[[], Any]], default: Callable[[], Any]) -> Any:
+        if isinstance(key, int):  # a concrete clause's kind: the folded chain is that one case
+            return cases.get(key, default)()
+        result = default()
+        for case, value in cases.items():
+            result = self.ite(key == case, value(), result)
+        return result
 
 
 FOLD = FoldingZ3Logic()
