@@ -157,7 +157,14 @@ def test_ctrl_c_never_records_a_decision_the_summary_does_not_count(tmp_path, mo
 
     monkeypatch.setattr(RecordWriter, "write", write_then_interrupted)
     assert threading.current_thread() is threading.main_thread()
-    summary, path = fake_run(tmp_path, max_decisions=20)
+    # A terminal's Ctrl-C meets Python's own handler; an earlier test in this process may have left
+    # another one (the suite runs many in one worker), so the test sets the default it is about.
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        summary, path = fake_run(tmp_path, max_decisions=20)
+    finally:
+        if previous is not None:
+            signal.signal(signal.SIGINT, previous)
     lines = [json.loads(x) for x in path.read_bytes().splitlines()]
     decisions = [x for x in lines if x["type"] == "decision"]
     assert summary["outcome"] == "interrupted"
