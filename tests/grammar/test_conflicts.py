@@ -17,7 +17,6 @@ from vdsg.intake.conflicts import (
     conflict_oracle,
     decode,
     encode,
-    explained,
     spec_fingerprint,
 )
 from vdsg.spec import BOOL, NO_ORDER, can_be_met
@@ -63,10 +62,6 @@ def test_monotonicity_proof_can_fail():
     assert not broken.is_monotone()
 
 
-def test_shipped_table_is_what_z3_enumerates_now(judge):
-    assert encode(explained(judge.minimal_conflicts())) == list(shipped.MINIMAL_CONFLICTS)
-
-
 def test_each_conflict_is_minimal(judge, table):
     for conflict in table.minimal_conflicts:
         assert not judge.can_be_met(conflict.orders)
@@ -90,7 +85,9 @@ def test_no_order_is_the_identity(table):
     assert table.conflicts_among(UNIVERSE) == table.conflicts_among([*UNIVERSE, NO_ORDER])
 
 
-def test_a_stale_table_is_recomputed(monkeypatch, table):
+def test_a_stale_table_is_recomputed_and_the_shipped_one_is_what_z3_enumerates_now(monkeypatch, table):
+    # One enumeration (seconds of Z3) answers both: the stale path computes the table afresh, and
+    # what it computes, reasons included, is the shipped table row for row.
     monkeypatch.setattr(shipped, "FINGERPRINT", "stale")
     conflict_oracle.cache_clear()
     try:
@@ -99,6 +96,7 @@ def test_a_stale_table_is_recomputed(monkeypatch, table):
     finally:
         conflict_oracle.cache_clear()
     assert recomputed.source == "computed"
+    assert encode(recomputed.minimal_conflicts) == list(shipped.MINIMAL_CONFLICTS)
     assert recomputed.minimal_conflicts == table.minimal_conflicts
 
 
