@@ -6,9 +6,12 @@ Usage: .venv/bin/python benchmarks/wolf_lane_bench.py [--map N] [--seeds N] [--s
 Runs the same episodes `vdsg bench --engine wolf --map N --seeds N` runs (the same runner, worker
 processes and audit), then reads every record back and counts, per episode, the decisions spent at
 doors (vdsg.wolf.lane.DOOR_DEFINITION: the decision's route sentence says the pilot is turning to,
-opening, or waiting for a door its route's next step enters) and the USE presses made on doors.
-Prints a row per episode and the summary; the door share is the sum of door decisions over the sum
-of all decisions (and the median of the per-episode shares beside it).
+opening, or waiting for a door its route's next step enters) and the USE presses made on doors,
+and the engine's floor: each passage through a door (one opening of it) takes the 64 tics a door
+needs to open (vdsg.wolf.lane.DOOR_OPEN_TICS), so no pilot spends fewer decisions at doors than
+passages × 64 / tics per decision. Prints a row per episode and the summary; the door share is the
+sum of door decisions over the sum of all decisions (and the median of the per-episode shares
+beside it); "over the floor" is the sum of door decisions over the sum of the floors (goal ≤ 1.1).
 """
 
 from __future__ import annotations
@@ -21,7 +24,7 @@ import time
 from pathlib import Path
 
 from vdsg.bench.runner import episodes_for, run_bench
-from vdsg.wolf.lane import door_tally_of_record
+from vdsg.wolf.lane import DOOR_OPEN_TICS, door_tally_of_record
 from vdsg.session import RunConfig
 
 
@@ -45,15 +48,18 @@ def main() -> None:
     rows = sorted(result.rows, key=lambda r: r.seed)
     print(f"map {args.map}, skill {args.skill if args.skill is not None else 'default'}, {len(rows)} episodes, "
           f"{args.workers} workers, {wall:.0f} s wall; records in {out}/")
-    print("seed  outcome       game s  decisions  at doors  share  USE on doors  audit   death")
+    print("seed  outcome       game s  decisions  at doors  share  passages  floor  x floor  USE on doors  audit   death")
     tallies = []
     for row in rows:
         tally = door_tally_of_record(row.record) if row.record else None
         tallies.append(tally)
         death = row.death.cause() if row.death else ""
         share = f"{tally.share:5.1%}" if tally else "    -"
+        over = f"{tally.over_floor:7.2f}" if tally and tally.over_floor is not None else "      -"
+        floor = f"{tally.floor:5.0f}" if tally and tally.floor is not None else "    -"
         print(f"{row.seed:4d}  {row.outcome:12s}  {row.game_time_s or 0:6.1f}  {row.decisions or 0:9d}  "
-              f"{tally.at_doors if tally else 0:8d}  {share}  {tally.door_presses if tally else 0:12d}  "
+              f"{tally.at_doors if tally else 0:8d}  {share}  {tally.passages if tally else 0:8d}  {floor}  {over}  "
+              f"{tally.door_presses if tally else 0:12d}  "
               f"{'passed' if row.audit_passed else 'FAILED':6s}  {death}")
     cleared = [r for r in rows if r.cleared]
     counted = [t for t in tallies if t and t.decisions]
@@ -66,11 +72,16 @@ def main() -> None:
         print(f"door share: {at_doors}/{total} decisions = {at_doors / total:.1%} "
               f"(median per episode {statistics.median(t.share for t in counted):.1%}); "
               f"USE presses on doors: {sum(t.door_presses for t in counted)}")
+        floors = sum(t.floor or 0.0 for t in counted)
+        if floors:
+            print(f"at doors over the engine's floor: {at_doors}/{floors:.0f} decisions = {at_doors / floors:.2f}x "
+                  f"({sum(t.passages for t in counted)} passages x {DOOR_OPEN_TICS} tics; goal <= 1.1x)")
     deaths = [r for r in rows if r.death]
     print(f"deaths: {len(deaths)}" + "".join(f"\n  seed {r.seed}: {r.death.cause()}" for r in deaths))
     (out / "wolf_lane_bench.json").write_text(json.dumps({
         "rows": [r.to_json() | {"doors": t.to_json() if t else None} for r, t in zip(rows, tallies)],
         "door_share": at_doors / total if total else None,
+        "over_floor": at_doors / sum(t.floor or 0.0 for t in counted) if any(t.floor for t in counted) else None,
     }, indent=1) + "\n")
 
 

@@ -11,13 +11,14 @@ from __future__ import annotations
 
 import json
 import math
-from dataclasses import dataclass
+import re
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Mapping
 
 from vdsg.engines.base import Observation
 from vdsg.wolf.engine import WolfEngine
-from vdsg.wolf.engine.constants import TICS_PER_SECOND
+from vdsg.wolf.engine.constants import DOOR_OPEN_MAX, DOOR_STEP, TICS_PER_SECOND
 from vdsg.errors import EngineError
 from vdsg.facts import Facts
 from vdsg.lane import Lane
@@ -35,6 +36,15 @@ DOOR_DEFINITION = ("a decision is spent at a door when the route it executed had
                    "pilot turning to the door, pressing USE on it, or holding still while it opens; "
                    "its route sentence then begins 'turning to the door', 'opening the door' or "
                    "'waiting for the door'. The share is those decisions over all decisions")
+
+
+# The engine's floor for a door: a closed door opens by DOOR_STEP a tic from 0 to DOOR_OPEN_MAX
+# (64 tics), and the pilot cannot pass before. A door sentence names its door's tile "at (x, y)".
+# A passage is one opening of a door: a run of "opening the door" decisions on one tile. A door
+# passed twice (there and back, after it closed again: the engine closes it 300 tics after it
+# opened) is two passages, and the floor counts it twice.
+DOOR_OPEN_TICS = math.ceil(DOOR_OPEN_MAX / DOOR_STEP)
+_DOOR_TILE = re.compile(r" at \((\d+), (\d+)\)")
 
 
 def build_wolf_engine(cfg) -> WolfEngine:
@@ -55,7 +65,7 @@ def wolf_lane(cfg, engine: WolfEngine) -> Lane:
         # The level as the engine reports it at the start of this seed's episode: the navigator's
         # map. The referee resets again before its first decision (resets are deterministic).
         nav = wolf_navigator(engine.reset(cfg.seed).detail, engine.units)
-    ledger = DoorLedger()
+    ledger = DoorLedger(tics_per_decision=engine.units.tics_per_decision)
     report = WolfSituation(engine.units)
     if nav is not None:
         report.set_reachability(lambda pickup_id: pickup_id not in nav.memory.given_up)
@@ -85,19 +95,35 @@ class DoorLedger:
     decisions: int = 0
     at_doors: int = 0
     door_presses: int = 0
+    passages: int = 0
+    doors: set[tuple[int, int]] = field(default_factory=set)  # the door tiles the pilot was at
+    tics_per_decision: int | None = None
+    _opening: tuple[int, int] | None = None  # the door of the previous decision's "opening" sentence
 
     def reset(self) -> None:
-        self.decisions = self.at_doors = self.door_presses = 0
+        self.decisions = self.at_doors = self.door_presses = self.passages = 0
+        self.doors = set()
+        self._opening = None
 
     def count(self, line: Mapping) -> None:
         """One decision line: at a door when its route sentence says so; a USE press on a door when
         USE was pressed while "opening the door"."""
         self.decisions += 1
         sentence = line.get("route") or ""
+        opening = None
         if is_door_sentence(sentence):
             self.at_doors += 1
+            found = _DOOR_TILE.search(sentence)
+            tile = (int(found.group(1)), int(found.group(2))) if found else None
+            if tile is not None:
+                self.doors.add(tile)
+                if DOOR_PHRASES["door-open"] in sentence:
+                    opening = tile
+                    if tile != self._opening:
+                        self.passages += 1
             if DOOR_PHRASES["door-open"] in sentence and "use" in line.get("buttons", {}).get("pressed", ()):
                 self.door_presses += 1
+        self._opening = opening
 
     def on_decision(self, obs: Observation, facts: Facts, line: dict) -> None:
         self.count(line)
@@ -106,9 +132,25 @@ class DoorLedger:
     def share(self) -> float:
         return self.at_doors / self.decisions if self.decisions else 0.0
 
+    @property
+    def floor(self) -> float | None:
+        """The engine's floor in decisions: DOOR_OPEN_TICS for each passage through a door."""
+        if not self.tics_per_decision:
+            return None
+        return self.passages * DOOR_OPEN_TICS / self.tics_per_decision
+
+    @property
+    def over_floor(self) -> float | None:
+        """Decisions at doors over the engine's floor (1.0: not a decision more than the doors take)."""
+        floor = self.floor
+        return self.at_doors / floor if floor else None
+
     def to_json(self) -> dict:
+        over = self.over_floor
         return {"decisions": self.decisions, "at_doors": self.at_doors, "door_presses": self.door_presses,
-                "share": round(self.share, 4)}
+                "share": round(self.share, 4), "doors": len(self.doors), "passages": self.passages,
+                "floor": self.floor,
+                "over_floor": None if over is None else round(over, 3)}
 
 
 class WolfLaneSituation:
@@ -139,7 +181,9 @@ def door_tally_of_record(path: str | Path) -> DoorLedger:
     with open(path, encoding="utf-8") as lines:
         for text in lines:
             line = json.loads(text)
-            if line.get("type") == "decision":
+            if line.get("type") == "header":
+                ledger.tics_per_decision = (line.get("units") or {}).get("tics_per_decision")
+            elif line.get("type") == "decision":
                 ledger.count(line)
     return ledger
 

@@ -10,7 +10,7 @@ from vdsg.audit import audit
 from vdsg.engines.base import Outcome
 from vdsg.wolf.engine import UNITS, DoorInfo, TileGrid
 from vdsg.wolf.engine.detail import tile_centre
-from vdsg.wolf.lane import door_tally_of_record
+from vdsg.wolf.lane import DOOR_OPEN_TICS, DoorLedger, door_tally_of_record
 from vdsg.navigator.sightline import pull_string
 from vdsg.wolf.ahead import look_ahead, pull_body
 from vdsg.wolf.grid import WolfGrid, wolf_body
@@ -171,7 +171,26 @@ def test_a_real_door_is_opened_with_one_press_and_the_elevator_reached(tmp_path)
     assert "use" in seen[-1][1]["buttons"]["pressed"] and last.use_target.what == "elevator"
     ledger = run.extras["doors"]
     assert ledger.door_presses == 1 and 0 < ledger.at_doors < ledger.decisions
+    assert ledger.passages == 1 and ledger.floor == DOOR_OPEN_TICS / run.engine.units.tics_per_decision
     assert door_tally_of_record(record) == ledger
     assert audit(record).passed
     waits = [line for _, line in seen if line["route"].startswith("waiting for the door")]
     assert len(waits) >= 7  # 64 tics to open: about eight decisions of 8 tics held still
+
+
+def test_the_door_floor_counts_each_opening_of_a_door_once():
+    """A door passed there and back (it closed between) is two passages; a wait interrupted by a
+    fight and resumed is still one; the floor is 64 tics a passage, in decisions."""
+    def line(route, use=False):
+        return {"route": route, "buttons": {"pressed": ["use"] if use else []}}
+
+    ledger = DoorLedger(tics_per_decision=8)
+    for entry in [line("turning to the door at (9, 3) on the way"), line("opening the door at (9, 3)", True),
+                  line("opening the door at (9, 3)"), *[line("waiting for the door at (9, 3) to open")] * 6,
+                  line("to the machine gun, 4 m north"), line("waiting for the door at (9, 3) to open"),
+                  line("opening the door at (13, 7)", True), *[line("waiting for the door at (13, 7)")] * 7,
+                  line("to the clip"), line("opening the door at (9, 3)", True)]:
+        ledger.count(entry)
+    assert DOOR_OPEN_TICS == 64
+    assert ledger.doors == {(9, 3), (13, 7)} and ledger.passages == 3 and ledger.door_presses == 3
+    assert ledger.floor == 24.0 and ledger.at_doors == 19 and ledger.over_floor == 19 / 24
