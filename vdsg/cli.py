@@ -38,9 +38,9 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, f"vdsg: {printable(message)}\n")
 
 
-def _load_commands() -> list:
+def _load_commands(names: Sequence[str] = COMMAND_MODULES) -> list:
     modules = []
-    for name in COMMAND_MODULES:
+    for name in names:
         try:
             modules.append(importlib.import_module(f"vdsg.commands.{name}"))
         except ModuleNotFoundError as exc:
@@ -49,11 +49,22 @@ def _load_commands() -> list:
     return modules
 
 
-def build_parser() -> argparse.ArgumentParser:
+def _named_command(argv: Sequence[str]) -> tuple[str, ...]:
+    """The one command module argv names first, when it names one: only it need be imported (each
+    imports what its command runs, the engines and Ray among them). Anything else — no command,
+    `--help`, `--version`, a name that is no command — loads them all, so help and errors list every
+    command as before."""
+    if argv and "_" not in argv[0] and argv[0].replace("-", "_") in COMMAND_MODULES:
+        return (argv[0].replace("-", "_"),)  # a module's NAME is its file name with - for _
+    return COMMAND_MODULES
+
+
+def build_parser(argv: Sequence[str] | None = None) -> argparse.ArgumentParser:
     parser = _Parser(prog="vdsg", description="Commanded admission control for autonomous agents.")
     parser.add_argument("--version", action="version", version=f"vdsg {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
-    for module in _load_commands():
+    names = COMMAND_MODULES if argv is None else _named_command(argv)
+    for module in _load_commands(names):
         command = sub.add_parser(module.NAME, help=module.HELP, description=module.HELP)
         module.add_arguments(command)
         command.set_defaults(_run=module.run)
@@ -61,7 +72,8 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    parser = build_parser()
+    argv = list(sys.argv[1:] if argv is None else argv)
+    parser = build_parser(argv)
     args = parser.parse_args(argv)
     if not getattr(args, "_run", None):
         parser.print_help()

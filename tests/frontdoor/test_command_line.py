@@ -151,3 +151,26 @@ def test_audit_json_reports_the_missing_one_too(tmp_path, capsys):
     assert main(["audit", "--json", str(a), str(tmp_path / "nope")]) == 2
     reports = [json.loads(line) for line in capsys.readouterr().out.splitlines()]
     assert len(reports) == 2 and reports[1]["passed"] is False and "nope" in reports[1]["error"]
+
+
+def test_each_command_module_is_named_as_the_cli_loads_it_alone():
+    """`vdsg NAME …` imports only NAME's module (its NAME is its file name with - for _); anything
+    else loads every command, so help and a wrong name still list them all."""
+    import importlib
+    import subprocess
+    import sys
+
+    from vdsg import cli
+
+    for module in cli.COMMAND_MODULES:
+        assert importlib.import_module(f"vdsg.commands.{module}").NAME == module.replace("_", "-")
+    assert cli._named_command(["check-spec", "--json"]) == ("check_spec",)
+    assert cli._named_command(["check_spec"]) == cli.COMMAND_MODULES
+    assert cli._named_command(["--help"]) == cli._named_command([]) == cli.COMMAND_MODULES
+    probe = ("import sys; from vdsg.cli import main; main(['orders', 'hold fire']); "
+             "print(sorted(m for m in sys.modules if m.startswith('vdsg.commands.')))")
+    done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, timeout=120)
+    assert done.stdout.strip().splitlines()[-1] == "['vdsg.commands.orders']"
+    wrong = subprocess.run([sys.executable, "-m", "vdsg.cli", "check_spec"], capture_output=True, text=True,
+                           timeout=120)
+    assert wrong.returncode == 2 and "'check-spec'" in wrong.stderr and "'play'" in wrong.stderr
