@@ -5,6 +5,9 @@ there, and where damage was taken and from whom; the goal timeline; the receipts
 order was in force, refused or cancelled, and when the operator spoke); health, armour and ammunition.
 A bench (`vdsg report BENCH_DIR`): per-episode outcomes and game times, the causes of death, and a
 row per map when several maps were played. Everything comes from the files; no engine is run.
+A Gymnasium wrapper's record (button-level steps, no decisions) gets a page of what it holds: per
+step, the buttons asked for, removed by the orders and sent; the atoms; the receipts and the
+operator's phrases; each episode's return. It says on the page what such a record lacks.
 
 matplotlib draws with its Agg backend (no display); it is selected before pyplot is imported.
 """
@@ -18,7 +21,9 @@ from typing import Any, Sequence
 
 from vdsg.errors import RecordError, VdsgError
 from vdsg.spec import GOALS
-from vdsg.viewer_record import RecordedRun, read_record
+from vdsg.spec.atoms import BOOLEAN_ATOMS
+from vdsg.record_lines import BUTTON_NAMES
+from vdsg.viewer_record import BUTTON_LEVEL_LACKS, RecordedRun, read_record
 
 PAGE_INCHES = (16.0, 10.0)
 DPI = 100  # so a page is 1600 x 1000 pixels
@@ -72,13 +77,91 @@ def run_page(run: RecordedRun, out: Path) -> Path:
     times = [run.game_time(d.tic) for d in run.decisions]
     _draw_map(ax_map, run)
     _draw_goals(ax_goal, run, times)
-    _draw_receipts(ax_orders, run, times)
+    _draw_receipts(ax_orders, run, times, run.units.seconds_per_decision, run.decisions)
     _draw_vitals(ax_vitals, run, times)
     _draw_ammo(ax_ammo, run, times)
     ax_ammo.set_xlabel("game time (s)")
     for ax in (ax_goal, ax_orders, ax_vitals):
         ax.tick_params(labelbottom=False)
     return _save(fig, out)
+
+
+def steps_page(run: RecordedRun, out: Path) -> Path:
+    """Draw a Gymnasium wrapper's record (button-level steps) into `out`: what it holds, by step."""
+    plt = _pyplot()
+    fig = plt.figure(figsize=PAGE_INCHES, layout="constrained")
+    grid = fig.add_gridspec(4, 1, height_ratios=(1.5, 1.0, 0.8, 0.8))
+    ax_buttons = fig.add_subplot(grid[0])
+    ax_orders = fig.add_subplot(grid[1], sharex=ax_buttons)
+    ax_atoms = fig.add_subplot(grid[2], sharex=ax_buttons)
+    ax_returns = fig.add_subplot(grid[3])
+    episodes = run.episodes()
+    env = (run.header.gymnasium or {}).get("env", "?") if isinstance(run.header.gymnasium, dict) else "?"
+    fig.suptitle(f"{run.engine} · {env} · seed {run.header.seed} · {len(run.actions)} steps over {len(episodes)} "
+                 f"episode{'s' * (len(episodes) != 1)}\n{BUTTON_LEVEL_LACKS}\n{run.path}", fontsize=12)
+    steps = [a.n for a in run.actions]
+    _draw_buttons(ax_buttons, run)
+    _draw_receipts(ax_orders, run, steps, 1.0, run.actions)
+    _draw_atoms(ax_atoms, run, steps)
+    for start, _, _ in episodes:
+        for ax in (ax_buttons, ax_orders, ax_atoms):
+            ax.axvline(start, color="#000000", linewidth=0.8, alpha=0.5)
+    ax_atoms.set_xlabel("step (over the record; a black line: an episode starts)")
+    for ax in (ax_buttons, ax_orders):
+        ax.tick_params(labelbottom=False)
+    _draw_returns(ax_returns, episodes)
+    return _save(fig, out)
+
+
+def _draw_buttons(ax, run: RecordedRun) -> None:
+    ax.set_title("the contract buttons at each step: sent as asked, removed by the orders, added by the mask")
+    used = [b for b in BUTTON_NAMES if any(b in a.buttons.pressed or b in a.sent_as for a in run.actions)]
+    rows = {b: i for i, b in enumerate(used)}
+    kinds = {"sent as asked": ("#2ca02c", []), "removed by the orders": ("#d62728", []),
+             "added by the mask": ("#1f77b4", [])}
+    for a in run.actions:
+        for b in a.buttons.pressed:
+            kinds["sent as asked" if b in a.sent_as else "removed by the orders"][1].append((a.n, rows[b]))
+        for b in a.sent_as:
+            if b not in a.buttons.pressed:
+                kinds["added by the mask"][1].append((a.n, rows[b]))
+    for label, (colour, points) in kinds.items():
+        if points:
+            ax.scatter([x for x, _ in points], [y for _, y in points], marker="|", s=60, color=colour,
+                       label=f"{label} ({len(points)})")
+    if used:
+        ax.set_yticks(range(len(used)), used)
+        ax.set_ylim(len(used) - 0.5, -1.5)
+        ax.legend(loc="upper right", fontsize=8, ncol=3)
+    else:
+        ax.text(0.5, 0.5, "the policy asked for no button", ha="center", va="center", transform=ax.transAxes)
+    ax.grid(True, axis="x", alpha=0.3)
+
+
+def _draw_atoms(ax, run: RecordedRun, steps: Sequence[int]) -> None:
+    ax.set_title("the atoms the spec read at each step")
+    for row, name in enumerate(BOOLEAN_ATOMS):
+        for on, start, width in _spans([bool(getattr(a.atoms, name)) for a in run.actions], steps, 1.0):
+            if on:
+                ax.broken_barh([(start, width)], (row - 0.35, 0.7), color="#17becf")
+    ax.set_yticks(range(len(BOOLEAN_ATOMS)), BOOLEAN_ATOMS)
+    ax.set_ylim(len(BOOLEAN_ATOMS) - 0.5, -0.5)
+    ax.grid(True, axis="x", alpha=0.3)
+    _limits(ax, steps, 1.0)
+
+
+def _draw_returns(ax, episodes: Sequence[tuple[int, int | None, float | None]]) -> None:
+    ax.set_title("each episode's return (the environment's own reward)")
+    ended = [(i, e) for i, e in enumerate(episodes, start=1) if e[2] is not None]
+    if ended:
+        ax.bar([i for i, _ in ended], [e[2] for _, e in ended], color="#1f77b4")
+        ax.set_xticks([i for i, _ in ended], [f"{i}" + (f" (seed {e[1]})" if e[1] is not None else "") for i, e in ended],
+                      fontsize=8)
+        ax.axhline(0, color="#000000", linewidth=0.8)
+    else:
+        ax.text(0.5, 0.5, "no episode ended in this record", ha="center", va="center", transform=ax.transAxes)
+    ax.set_xlabel("episode")
+    ax.grid(True, axis="y", alpha=0.3)
 
 
 def _spans(values: Sequence[Any], times: Sequence[float], step: float) -> list[tuple[Any, float, float]]:
@@ -143,17 +226,17 @@ def _draw_goals(ax, run: RecordedRun, times: Sequence[float]) -> None:
     _limits(ax, times, step)
 
 
-def _draw_receipts(ax, run: RecordedRun, times: Sequence[float]) -> None:
-    step = run.units.seconds_per_decision
+def _draw_receipts(ax, run: RecordedRun, times: Sequence[float], step: float, lines: Sequence[Any]) -> None:
+    """The receipts of `lines` (decisions, or a wrapper's steps) at `times`, each lasting `step`."""
     ax.set_title("orders: when each was in force, refused or cancelled; what the operator said")
     orders: list[str] = []
-    for d in run.decisions:
+    for d in lines:
         for r in d.receipts:
             if r.order not in orders:
                 orders.append(r.order)
     for row, order in enumerate(orders):
         states = []
-        for d in run.decisions:
+        for d in lines:
             states.append(next(((r.status, r.reason) for r in d.receipts if r.order == order), None))
         for state, start, width in _spans(states, times, step):
             if state is not None:
@@ -161,10 +244,10 @@ def _draw_receipts(ax, run: RecordedRun, times: Sequence[float]) -> None:
                 ax.broken_barh([(start, width)], (row - 0.35, 0.7), color=STATUS_COLOURS.get(status, "#333333"))
                 if reason:  # why it was not in force, written on its span
                     ax.text(start, row, f" {_short(reason, 70)}", va="center", ha="left", fontsize=8, clip_on=True)
-    at = {d.n: t for d, t in zip(run.decisions, times)}
-    # Phrases taken before the first decision are the standing orders above; the ones marked here
-    # were spoken during the run.
-    first = run.decisions[0].n if run.decisions else 0
+    at = {d.n: t for d, t in zip(lines, times)}
+    # Phrases taken before the first decision (step) are the standing orders above; the ones marked
+    # here were spoken during the run.
+    first = lines[0].n if lines else 0
     spoken = [(at.get(k.n, times[-1] if times else 0.0), k) for k in run.intakes if k.n > first]
     top = len(orders)
     for t, k in spoken:
@@ -332,7 +415,8 @@ def bench_page(report: dict, folder: Path, out: Path) -> Path:
 
 def report_record(record: Path, out: Path | None = None) -> Path:
     run = read_record(record)
-    return run_page(run, Path(out) if out else Path(record).with_suffix(".png"))
+    page = steps_page if run.button_level else run_page
+    return page(run, Path(out) if out else Path(record).with_suffix(".png"))
 
 
 def report_bench(folder: Path, out: Path | None = None) -> Path:

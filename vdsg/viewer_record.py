@@ -9,7 +9,12 @@ line classes (vdsg/record_lines.py). What a record holds and what it does not:
     they carry a position) and the grid's size, and the map's frame is the extent of the trail;
   - the rendered frames and the route's points are not in a record (a route is kept as its
     sentence, shown with the goal), so a recording from a record has neither; `vdsg play --rerun`
-    writes both while playing.
+    writes both while playing;
+  - a Gymnasium wrapper's record (vdsg/doom/gymnasium_wrapper.py) has button-level steps (action
+    lines) instead of decisions: each step's atoms, A(s), orders and receipts, the buttons the
+    policy asked for, what the mask left and what was sent, and the episodes' starts and returns.
+    It has no pose, goal, vitals or ammunition, so no map, trail, goal or vitals are drawn for it,
+    and `Viewed` says so.
 """
 
 from __future__ import annotations
@@ -22,6 +27,7 @@ from typing import Any
 
 from vdsg.engines.base import Units
 from vdsg.errors import RecordError
+from vdsg.spec.atoms import BOOLEAN_ATOMS
 from vdsg.record_lines import (FORMAT, ActionLine, DecisionLine, HeaderLine, IntakeLine, LineError, NoteLine, SummaryLine,
                                parse_line)
 import numpy as np
@@ -43,10 +49,28 @@ class RecordedRun:
     intakes: list[IntakeLine] = field(default_factory=list)
     notes: list[NoteLine] = field(default_factory=list)
     summary: SummaryLine | None = None
+    actions: list[ActionLine] = field(default_factory=list)  # a Gymnasium wrapper's button-level steps
 
     @property
     def engine(self) -> str:
-        return str(self.header.engine.get("engine", "unknown"))
+        engine = self.header.engine
+        name = str(engine.get("engine", engine.get("name", "unknown")))
+        return f"{name} (via {engine['via']})" if engine.get("via") else name
+
+    @property
+    def button_level(self) -> bool:
+        """A Gymnasium wrapper's record: steps of buttons, no decisions."""
+        return bool(self.actions) and not self.decisions
+
+    def episodes(self) -> list[tuple[int, int | None, float | None]]:
+        """A wrapper's episodes as (step the episode started at, its seed, its return or None)."""
+        out: list[list] = []
+        for note in self.notes:
+            if note.event == "episode start":
+                out.append([note.n or 0, note.seed, None])
+            elif note.event == "episode end" and out:
+                out[-1][2] = note.episode_return
+        return [tuple(x) for x in out]
 
     @property
     def units(self) -> Units:
@@ -107,8 +131,7 @@ def read_record(path: Path) -> RecordedRun:
         elif isinstance(line, SummaryLine):
             run.summary = line
         elif isinstance(line, ActionLine):
-            raise RecordError(f"line {number} of `{path}` is a button-level step (a Gymnasium wrapper's record): "
-                              f"only records of decisions are drawn; `vdsg audit` checks this one")
+            run.actions.append(line)
         elif isinstance(line, HeaderLine):
             raise RecordError(f"line {number} of `{path}` is a second header")
         # a signature line seals the record; nothing in it is drawn
@@ -144,6 +167,8 @@ class Viewed:
     decisions: int
     frames: str  # where frames came from, or why there are none
     map: str  # what the map shows
+    steps: int = 0  # a Gymnasium wrapper's record: the button-level steps drawn
+    lacks: str = ""  # what the record does not hold, so is not drawn
 
 
 class RecordLog(RerunLog):
@@ -261,6 +286,58 @@ class RecordLog(RerunLog):
                 rec.send_columns(entity, indexes=index(rows),
                                  columns=rr.Scalars.columns(scalars=np.array([v for _, v in points], dtype=np.float64)))
 
+    def log_steps(self, run: RecordedRun) -> int:
+        """A wrapper's button-level steps, on a `step` timeline (the step's number over the record):
+        the buttons asked, left by the mask and sent, the atoms, the receipts, the operator's phrases
+        and the episodes' starts and returns."""
+        rr, rec = self._rr, self._rec
+        lines = run.actions
+        n = len(lines)
+        if n == 0:
+            return 0
+        steps = np.array([a.n for a in lines], dtype=np.int64)
+
+        def index(rows=slice(None), at=None):
+            return [rr.TimeColumn("step", sequence=steps[rows] if at is None else np.array(at, dtype=np.int64))]
+
+        text, level, asked, removed, sent = [], [], [], [], []
+        for a in lines:
+            cut = [b for b in a.buttons.pressed if b not in a.masked.pressed]
+            text.append(f"asked {' '.join(a.buttons.pressed) or 'nothing'}; sent {' '.join(a.sent) or 'nothing'}"
+                        + (f"; the orders removed {' '.join(cut)}" if cut else ""))
+            level.append("WARN" if cut else "DEBUG")
+            asked.append(len(a.buttons.pressed))
+            removed.append(len(cut))
+            sent.append(len(a.sent))
+        rec.send_columns("log/buttons", indexes=index(), columns=rr.TextLog.columns(text=text, level=level))
+        for entity, values in (("buttons/asked", asked), ("buttons/removed", removed), ("buttons/sent", sent)):
+            rec.send_columns(entity, indexes=index(), columns=rr.Scalars.columns(scalars=np.array(values, dtype=np.float64)))
+        for name in BOOLEAN_ATOMS:
+            rec.send_columns(f"atoms/{name}", indexes=index(), columns=rr.Scalars.columns(
+                scalars=np.array([float(bool(getattr(a.atoms, name))) for a in lines], dtype=np.float64)))
+        order_rows, order_text, order_level, receipts = [], [], [], {}
+        for i, a in enumerate(lines):
+            for r in a.receipts:
+                state = (r.status, r.reason)
+                if receipts.get(r.order) != state:
+                    receipts[r.order] = state
+                    order_rows.append(i)
+                    order_text.append(f"`{r.order}` {r.status}" + (f": {r.reason}" if r.reason else ""))
+                    order_level.append("INFO" if r.status == "in force" else "WARN")
+        if order_rows:
+            rec.send_columns("log/orders", indexes=index(np.array(order_rows)),
+                             columns=rr.TextLog.columns(text=order_text, level=order_level))
+        if run.intakes:
+            rec.send_columns("log/operator", indexes=index(at=[k.n for k in run.intakes]), columns=rr.TextLog.columns(
+                text=[f"`{k.text}` {k.verdict}: {k.detail}" for k in run.intakes],
+                level=["INFO" if k.verdict == "accepted" else "WARN" for k in run.intakes]))
+        events = [note for note in run.notes if note.event is not None]
+        if events:
+            rec.send_columns("log/episodes", indexes=index(at=[note.n or 0 for note in events]),
+                             columns=rr.TextLog.columns(text=[note.text for note in events],
+                                                        level=["INFO"] * len(events)))
+        return n
+
     def log_extent(self, run: RecordedRun) -> str:
         """The map's frame: the trail's extent (padded by a metre), and the exits the header places."""
         rr, rec = self._rr, self._rec
@@ -289,14 +366,25 @@ def record_to_rrd(run: RecordedRun, out: Path) -> Viewed:
     """Write the Rerun recording of a record read by `read_record`; raises RecordError when the
     file cannot be written or is not finished."""
     log = RecordLog(Path(out), run.units, recording_id=f"{run.path.stem}-{run.header.seed}")
+    steps = 0
     try:
-        map_said = log.log_extent(run)
-        log.decisions = log.log_columns(run)
+        if run.button_level:
+            map_said = "none: a button-level record holds no pose"
+            steps = log.log_steps(run)
+        else:
+            map_said = log.log_extent(run)
+            log.decisions = log.log_columns(run)
     except Exception as exc:
         log.finish()
         raise RecordError(f"could not draw `{run.path}` into `{out}`: {type(exc).__name__}: {exc}") from None
-    log.finish(None if run.summary is None else run.summary.to_json())
+    log.finish(None if run.summary is None or run.button_level else run.summary.to_json())
     if log.failed is not None:
         raise RecordError(f"the Rerun recording `{out}` was not finished: {log.failed}")
+    lacks = BUTTON_LEVEL_LACKS if run.button_level else ""
     return Viewed(Path(out), log.decisions, frames="none: a record holds no frames (`vdsg play --rerun` records them)",
-                  map=map_said)
+                  map=map_said, steps=steps, lacks=lacks)
+
+
+# What a Gymnasium wrapper's record does not hold, said by `vdsg view` and `vdsg report`.
+BUTTON_LEVEL_LACKS = ("a Gymnasium wrapper's record holds button-level steps, not decisions: no pose, goal, "
+                      "vitals or ammunition, so no map, trail, goal timeline or vitals are drawn")

@@ -172,16 +172,27 @@ def test_the_wrapper_record_is_replayed_like_a_referee_record(tmp_path) -> None:
     assert not unheld.passed and "orders recorded as []" in unheld.problem
 
 
-def test_view_of_a_wrapper_record_is_one_line_and_exit_2(tmp_path, capsys) -> None:
+def test_view_and_report_draw_a_wrapper_record_and_say_what_it_lacks(tmp_path, capsys) -> None:
     from vdsg.cli import main
+    from vdsg.viewer_record import read_record
 
     record = tmp_path / "record.jsonl"
     env = make_under_orders("VizdoomBasic-v1", record=record)
+    env.action_space.seed(3)
     try:
         env.reset(seed=4)
-        env.step(0)
+        for k in range(12):
+            if k == 4:
+                env.order("hold fire")
+            env.step(env.action_space.sample())
     finally:
         env.close()
-    assert main(["view", str(record), "-o", str(tmp_path / "v.rrd")]) == 2
-    err = capsys.readouterr().err.strip().splitlines()
-    assert len(err) == 1 and "button-level step" in err[0]
+    run = read_record(record)
+    assert run.button_level and len(run.actions) == 12 and run.episodes()[0][:2] == (0, 4)
+    assert any("trigger" in a.removed for a in run.actions[5:])  # the order bound from the step after it
+    assert main(["view", str(record), "-o", str(tmp_path / "v.rrd")]) == 0
+    out = capsys.readouterr().out
+    assert "12 button-level steps over 1 episode" in out and "not drawn: a Gymnasium wrapper's record" in out
+    assert (tmp_path / "v.rrd").stat().st_size > 0
+    assert main(["report", str(record), "-o", str(tmp_path / "r.png")]) == 0
+    assert (tmp_path / "r.png").read_bytes()[:4] == b"\x89PNG"
