@@ -32,6 +32,21 @@ def test_actor_is_not_how_compare_takes_its_actors(capsys, tmp_path):
     assert "--actors" in refused(capsys, ["--actor", "random", "--out", str(tmp_path / "c")])
 
 
+def test_overrides_are_counted_from_the_reasons(tmp_path):
+    from vdsg.commands.compare import overrides_in
+
+    reasons = ["memory: EXPLORE here returned +4.0 over 28 encounters (8 failed); the rules chose RESUPPLY (+1.7 over 14, 4 failed)",
+               "the rules: an enemy in view", "memory: ATTACK here returned +2.0 over 10 encounters (0 failed); "
+               "the rules chose HEAL (-1.0 over 12, 0 failed)"]
+    record = tmp_path / "r.jsonl"
+    record.write_text("".join(json.dumps(line) + "\n" for line in
+                              [{"type": "header"}, *({"type": "decision", "reason": r} for r in reasons), {"type": "summary"}]))
+    count = overrides_in([str(record)])
+    assert (count.decisions, count.overrides) == (3, 2)
+    assert count.swaps == {"RESUPPLY -> EXPLORE": 1, "HEAL -> ATTACK": 1}
+    assert "overrode the rules in 2 of 3 evaluation decisions" in count.sentence()
+
+
 @pytest.mark.engine
 def test_a_tiny_comparison_is_paired_and_audited(tmp_path, capsys):
     out, png = tmp_path / "c", tmp_path / "returns.png"
@@ -49,3 +64,4 @@ def test_a_tiny_comparison_is_paired_and_audited(tmp_path, capsys):
     assert [e["record"].rsplit("/", 1)[-1] for e in EvidenceMemory.load(out / "memory.json").learned] == ["seed-3.jsonl"]
     assert png.read_bytes()[:4] == b"\x89PNG"
     assert "memory − rules" in printed
+    assert report["overrides"]["decisions"] > 0 and "the memory overrode the rules in" in printed

@@ -18,8 +18,10 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import re
 import sys
 import time
+from collections import Counter
 from dataclasses import replace
 from pathlib import Path
 
@@ -80,6 +82,7 @@ def run(args: argparse.Namespace) -> int:
     started = time.perf_counter()
     rows_all = []
     status = {"interrupted": False}
+    records_of: dict[str, list[str]] = {}
 
     def play(label: str, variants: dict[str, RunConfig], on: list[int]) -> dict[str, dict[int, float]]:
         episodes, owner = [], {}
@@ -105,6 +108,7 @@ def run(args: argparse.Namespace) -> int:
             name = owner.get(row.record or "")
             if name is not None and row.outcome in RAN and row.audit_passed and row.episode_return is not None:
                 out[name][row.seed] = row.episode_return
+                records_of.setdefault(f"{label} {name}", []).append(row.record)
         return out
 
     trained = None
@@ -153,6 +157,10 @@ def run(args: argparse.Namespace) -> int:
             result = paired(a, returns[a], b, returns[b])
             report["paired"].append(result.to_json())
             lines.append(result.sentence())
+        if "memory" in returns:
+            count = overrides_in(records_of.get("eval memory", []))
+            report["overrides"] = count.to_json()
+            lines.append(count.sentence())
         if not args.no_decompose and {"rules", "random"} <= set(actors):
             d = Decomposition(
                 paired("rules", returns["rules"], "random", returns["random"]),
@@ -181,6 +189,43 @@ def run(args: argparse.Namespace) -> int:
     if failed or any(r.outcome not in RAN for r in rows_all):
         return 1
     return 0
+
+
+OVERRIDE = re.compile(r"^memory: ([A-Z_]+) here returned .*; the rules chose ([A-Z_]+) ")
+
+
+class Overrides:
+    """How often the memory overrode the rules in a set of records, and which goal with which."""
+
+    def __init__(self) -> None:
+        self.decisions = 0
+        self.overrides = 0
+        self.swaps: Counter[str] = Counter()  # "RESUPPLY -> EXPLORE": the rules' choice, the memory's
+
+    def to_json(self) -> dict:
+        return {"decisions": self.decisions, "overrides": self.overrides, "swaps": dict(self.swaps.most_common())}
+
+    def sentence(self) -> str:
+        swaps = ", ".join(f"{k} {n}" for k, n in self.swaps.most_common())
+        return (f"the memory overrode the rules in {self.overrides} of {self.decisions} evaluation decisions"
+                + (f" (the rules' choice -> the memory's: {swaps})" if swaps else ""))
+
+
+def overrides_in(records: list[str]) -> Overrides:
+    """Count the decisions whose reason is the memory's (`memory: G here returned …; the rules chose R …`)."""
+    count = Overrides()
+    for record in records:
+        with open(record, encoding="utf-8") as lines:
+            for line in lines:
+                body = json.loads(line)
+                if body.get("type") != "decision":
+                    continue
+                count.decisions += 1
+                found = OVERRIDE.match(str(body.get("reason") or ""))
+                if found:
+                    count.overrides += 1
+                    count.swaps[f"{found.group(2)} -> {found.group(1)}"] += 1
+    return count
 
 
 def config_from_compare(args: argparse.Namespace) -> RunConfig:
