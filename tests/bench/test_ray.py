@@ -1,6 +1,8 @@
 """`vdsg bench --ray`: the same episodes as Ray tasks on a local Ray instance (started once for the
-module: two CPUs, no dashboard, Ray's logging kept off the console). Each record is gathered to the
-driver as bytes, lands in the bench's out folder and is audited there; a bad address is one line."""
+module: two CPUs, no dashboard, Ray's logging kept off the console), and by its address from a bench
+in another process, as on a cluster.
+Each record is gathered to the driver as bytes, lands in the bench's out folder and is audited
+there; a bad address is one line."""
 
 from __future__ import annotations
 
@@ -61,3 +63,20 @@ def test_a_bad_address_is_one_line_and_exit_2(tmp_path, address, words):
     assert result.returncode == 2, result.stderr
     assert result.stderr.strip().splitlines() == [result.stderr.strip()] and words in result.stderr
     assert not out.exists()
+
+
+
+def test_a_bench_in_another_process_joins_the_cluster_at_its_address(local_ray, tmp_path):
+    # The module's local instance is a cluster like any other: its head answers at an address, and a
+    # bench in a process of its own joins it there as a second driver (what `ray start --head` on a
+    # cluster's first node, then `vdsg bench --ray HOST:PORT` on any machine, does).
+    address = local_ray.get_runtime_context().gcs_address
+    out = tmp_path / "bench"
+    result = subprocess.run([sys.executable, "-m", "vdsg.cli", "bench", "--engine", "wolf", "--seeds", "1",
+                             "--timeout", "2", "--ray", address, "--out", str(out), "--json"],
+                            capture_output=True, text=True, timeout=120)
+    assert result.returncode == 0, result.stderr
+    assert f"as Ray tasks on the Ray cluster at {address}" in result.stderr
+    report = json.loads((out / "bench.json").read_text())
+    assert report["ray"] == address and len(report["rows"]) == 1
+    assert audit(Path(report["rows"][0]["record"])).passed

@@ -54,9 +54,11 @@ def connect(address: str | None, workers: int) -> Any:
         os.environ.setdefault(key, value)
     options: dict[str, Any] = {"logging_level": logging.ERROR, "log_to_driver": False, "include_dashboard": False}
     if address is None:
+        # `local`: a new instance even when RAY_ADDRESS or a `ray start` on this machine names a
+        # cluster (Ray would join that one, and refuse num_cpus there); --ray ADDRESS joins a cluster.
         options["num_cpus"] = workers
     try:
-        ray.init(address=address, **options)
+        ray.init(address=address if address is not None else "local", **options)
     except Exception as exc:  # ConnectionError, AuthenticationError, ValueError for a malformed address, ...
         where = f"at `{address}`" if address else "locally"
         raise VdsgError(f"cannot start Ray {where}: {one_line(exc)}") from None
