@@ -29,7 +29,6 @@ from vdsg.actors.memory import CREDIT_DISCOUNTED, CREDIT_WINDOW, EvidenceMemory
 from vdsg.bench.paired import mean_and_spread, paired
 from vdsg.bench.runner import episodes_for, run_bench
 from vdsg.commands.bench import RAN
-from vdsg.commands.compare import overrides_in
 from vdsg.session import RunConfig
 
 
@@ -79,13 +78,11 @@ def main() -> None:
         memory.save(path)
         memories[name] = path
     returns = {"rules": play("validate-rules", base, validate)[0]}
-    overrides = {}
     for name, path in memories.items():
         # bench's driver would learn the validation records into the file; this plays a copy.
         frozen = out / f"{path.stem}-frozen.json"
         frozen.write_bytes(path.read_bytes())
-        returns[name], played = play(f"validate-{path.stem}", replace(base, actor="memory", memory=str(frozen)), validate)
-        overrides[name] = overrides_in(played)
+        returns[name] = play(f"validate-{path.stem}", replace(base, actor="memory", memory=str(frozen)), validate)[0]
         os.replace(frozen, path.with_name(path.stem + "-played.json"))
     wall = time.perf_counter() - started
     load = os.getloadavg()
@@ -94,7 +91,7 @@ def main() -> None:
           f"{wall:.0f} s wall on {args.workers} workers, load average {load[0]:.2f} {load[1]:.2f} {load[2]:.2f}")
     report = {"train": train, "validate": validate, "half_life_s": args.half_life, "wall_s": round(wall, 1),
               "load": load, "returns": {k: {str(s): v for s, v in r.items()} for k, r in returns.items()},
-              "means": {}, "paired": [], "overrides": {k: v.to_json() for k, v in overrides.items()}}
+              "means": {}, "paired": []}
     for name, by_seed in returns.items():
         mean, sd = mean_and_spread(list(by_seed.values())) if by_seed else (float("nan"), 0.0)
         report["means"][name] = {"n": len(by_seed), "mean": mean, "sd": sd}
@@ -104,8 +101,6 @@ def main() -> None:
         result = paired(a, returns[a], b, returns[b])
         report["paired"].append(result.to_json())
         print(result.sentence())
-    for name, count in overrides.items():
-        print(f"{name}: {count.sentence()}")
     print(f"audit: {audited - failed}/{audited} records passed; records in {out}/")
     (out / "credit.json").write_text(json.dumps(report, indent=1) + "\n")
 
