@@ -11,8 +11,8 @@ from pathlib import Path
 import pytest
 
 from tests.runtime.fixtures import fake_run
-from vdsg.actors.memory import (CREDIT_DISCOUNTED, CREDIT_WINDOW, RETURN_MINUS_TAKEN, RETURN_REWARD, EvidenceMemory,
-                                Evidence, MemoryActor, MemoryThresholds, Scale, signature)
+from vdsg.actors.memory import (RETURN_MINUS_TAKEN, RETURN_REWARD, EvidenceMemory, Evidence, MemoryActor,
+                                MemoryThresholds, Scale, signature)
 from vdsg.actors.rules import RuleActor
 from vdsg.audit import audit
 from vdsg.engines.base import Pose
@@ -108,39 +108,6 @@ def test_statistics_are_per_encounter_from_a_hand_built_record(tmp_path):
     assert memory.get(FOE_SIG, Goal.HEAL) == Evidence()
 
 
-def test_discounted_credit_counts_every_later_reward_halved_every_half_life(tmp_path):
-    # The same record as above; a half-life of 0.1 s is 2 tics, one decision apart.
-    memory = EvidenceMemory(horizon_s=0.5, credit=CREDIT_DISCOUNTED, half_life_s=0.1)
-    memory.learn_from_record(hand_built(tmp_path / "r.jsonl"))
-    steps = [0.0, 0.0, 0.0, -5.0, -5.0, 0.0, -10.0, 0.0, -20.0]  # as in the window test: -(next line's damage)
-
-    def discounted(start: int) -> float:
-        return sum(r * 0.5 ** (k - start) for k, r in enumerate(steps) if k >= start)
-
-    explore = memory.get(QUIET_SIG, Goal.EXPLORE)  # encounters at n0 and n8, every step to the end
-    assert explore.return_sum == pytest.approx(discounted(0) + discounted(8))
-    assert memory.get(FOE_SIG, Goal.ATTACK).return_sum == pytest.approx(discounted(3))
-    assert memory.get(FOE_SIG, Goal.RETREAT).return_sum == pytest.approx(discounted(6))
-    # failures still count a death within horizon_s of the encounter's start
-    assert (explore.failures, memory.get(FOE_SIG, Goal.ATTACK).failures) == (1, 0)
-    path = tmp_path / "memory.json"
-    memory.save(path)
-    again = EvidenceMemory.load(path)
-    assert (again.credit, again.half_life_s, again.evidence) == (CREDIT_DISCOUNTED, 0.1, memory.evidence)
-
-
-def test_a_version_1_file_is_read_as_window_credit(tmp_path):
-    memory = EvidenceMemory(horizon_s=0.5)
-    memory.learn_from_record(hand_built(tmp_path / "r.jsonl"))
-    data = memory.to_json()
-    data["version"] = 1
-    del data["credit"]
-    path = tmp_path / "old.json"
-    path.write_text(json.dumps(data))
-    again = EvidenceMemory.load(path)
-    assert again.credit == CREDIT_WINDOW and again.evidence == memory.evidence
-
-
 def test_a_scenario_reward_on_the_lines_is_the_return(tmp_path):
     lines = [decision(0, QUIET, "EXPLORE", reward=0.0), decision(1, QUIET, "EXPLORE", reward=1.0),
              decision(2, FOE, "ATTACK", enemy_at=200, reward=-0.5), decision(3, FOE, "ATTACK", enemy_at=200, reward=4.0)]
@@ -160,8 +127,7 @@ def test_the_memory_file_round_trips_and_a_record_is_learned_once(tmp_path):
     path = tmp_path / "mem" / "memory.json"
     memory.save(path)
     data = json.loads(path.read_text())
-    assert (data["format"], data["version"], data["return"]) == ("vdsg-memory", 2, RETURN_MINUS_TAKEN)
-    assert data["credit"] == {"rule": CREDIT_WINDOW, "half_life_s": 30.0}
+    assert (data["format"], data["version"], data["return"]) == ("vdsg-memory", 1, RETURN_MINUS_TAKEN)
     again = EvidenceMemory.load(path)
     assert again.to_json() == memory.to_json()
     assert again.evidence == memory.evidence and again.scale == memory.scale
@@ -171,10 +137,7 @@ def test_the_memory_file_round_trips_and_a_record_is_learned_once(tmp_path):
 
 @pytest.mark.parametrize("text, expected", [
     ("{not json", "is not json (line 1, column 2)"),
-    (json.dumps({"format": "vdsg-memory", "version": 3}), "has version `3`; this vdsg reads versions 1 and 2"),
-    ("VALID:credit=rule:forever", "credits returns by `forever`, which this vdsg does not know"),
-    ("VALID:credit=half_life_s:0", "has a `half_life_s` that is not positive"),
-    ("VALID:drop=credit", "lacks the field 'credit'"),
+    (json.dumps({"format": "vdsg-memory", "version": 2}), "has version `2`; this vdsg reads version 1"),
     (json.dumps({"format": "something else", "version": 1}), "is not a vdsg-memory file"),
     (json.dumps([1, 2]), "is not a vdsg-memory file"),
     ("VALID:horizon_s=-1", "has a `horizon_s` that is not positive"),
@@ -191,9 +154,6 @@ def test_a_corrupt_or_wrong_version_memory_is_one_line(tmp_path, text, expected)
         what, _, change = text[6:].partition("=")
         if what == "horizon_s":
             data["horizon_s"] = float(change)
-        elif what == "credit":
-            key, _, value = change.partition(":")
-            data["credit"][key] = float(value) if key == "half_life_s" else value
         elif what == "drop":
             del data[change]
         else:

@@ -43,13 +43,7 @@ from vdsg.record import line_hash
 from vdsg.spec import BOOL, GOALS, PRIORITY, Goal, select
 
 FORMAT = "vdsg-memory"
-VERSION = 2
-READS = (1, 2)  # version 1 had no `credit`: its returns were all counted over the window
-
-# How an encounter is credited with what followed it (docs/memory.md, "What an encounter is worth").
-CREDIT_WINDOW = "window"  # the step rewards within horizon_s of the encounter's start
-CREDIT_DISCOUNTED = "discounted"  # every later step reward to the episode's end, halved every half_life_s
-CREDITS = (CREDIT_WINDOW, CREDIT_DISCOUNTED)
+VERSION = 1
 
 # How a return is counted, by what the record holds (the first that every decision line has wins).
 RETURN_REWARD = "scenario reward"  # each decision line's `reward`: reward since the previous line
@@ -181,18 +175,12 @@ class Learned:
 class EvidenceMemory:
     """Evidence per (situation signature, goal), learned from records and kept in a JSON file."""
 
-    horizon_s: float = 10.0  # the window (game seconds from an encounter's start) of its failure, and of its return under CREDIT_WINDOW
+    horizon_s: float = 10.0  # an encounter's return counts the rewards of this much game time from its start
     bands: Bands = Bands()
     scale: Scale | None = None  # the engine's units, fixed by the first record learned
     return_kind: str | None = None  # how returns are counted, fixed by the first record learned
     evidence: dict[tuple[str, Goal], Evidence] = field(default_factory=dict)
     learned: list[dict] = field(default_factory=list)
-    credit: str = CREDIT_WINDOW  # how an encounter's return-to-go is credited (CREDITS)
-    half_life_s: float = 30.0  # under CREDIT_DISCOUNTED: a reward this much game time later counts half
-
-    def __post_init__(self) -> None:
-        if self.credit not in CREDITS:
-            raise MemoryFileError(f"credits returns by `{self.credit}`, which this vdsg does not know")
 
     # --- reading the evidence --------------------------------------------------------------------
 
@@ -235,8 +223,7 @@ class EvidenceMemory:
             elif episode_kind != kind:
                 raise MemoryFileError(f"`{path}` gives its return as {episode_kind}; this memory counts {kind}")
             try:
-                found += encounters_of(decision_lines, summary, scale, self.bands, self.horizon_s, kind,
-                                       self.credit, self.half_life_s)
+                found += encounters_of(decision_lines, summary, scale, self.bands, self.horizon_s, kind)
             except RecordError as exc:
                 raise RecordError(f"`{path}` {exc}") from None
             decisions += len(decision_lines)
@@ -254,7 +241,6 @@ class EvidenceMemory:
             "format": FORMAT,
             "version": VERSION,
             "horizon_s": self.horizon_s,
-            "credit": {"rule": self.credit, "half_life_s": self.half_life_s},
             "bands": self.bands.to_json(),
             "units": None if self.scale is None else self.scale.to_json(),
             "return": self.return_kind,
@@ -302,21 +288,10 @@ class EvidenceMemory:
     def from_json(cls, data: Any) -> "EvidenceMemory":
         if not isinstance(data, dict) or data.get("format") != FORMAT:
             raise MemoryFileError(f"is not a {FORMAT} file")
-        version = data.get("version")
-        if isinstance(version, bool) or version not in READS:
-            raise MemoryFileError(f"has version `{version}`; this vdsg reads versions "
-                                  + " and ".join(str(v) for v in READS))
+        if data.get("version") != VERSION:
+            raise MemoryFileError(f"has version `{data.get('version')}`; this vdsg reads version {VERSION}")
         try:
             horizon = _positive(data["horizon_s"], "horizon_s")
-            if version == 1:
-                credit, half_life = CREDIT_WINDOW, EvidenceMemory.half_life_s
-            else:
-                if not isinstance(data["credit"], dict):
-                    raise MemoryFileError("has a `credit` that is not an object")
-                credit = data["credit"]["rule"]
-                if credit not in CREDITS:
-                    raise MemoryFileError(f"credits returns by `{credit}`, which this vdsg does not know")
-                half_life = _positive(data["credit"]["half_life_s"], "half_life_s")
             bands = Bands(tuple(_number(x, "bands") for x in data["bands"]["health_fractions"]),
                           tuple(_number(x, "bands") for x in data["bands"]["enemy_metres"]))
             units = data["units"]
@@ -344,7 +319,7 @@ class EvidenceMemory:
                                          _number(row["return_squares"], "return_squares"), k)
         except (KeyError, TypeError) as exc:
             raise MemoryFileError(f"lacks the field {exc}") from None
-        return cls(horizon, bands, scale, kind, evidence, list(learned), credit, half_life)
+        return cls(horizon, bands, scale, kind, evidence, list(learned))
 
 
 def _number(x: Any, name: str) -> float:
@@ -449,13 +424,8 @@ def step_rewards(decisions: list[dict], summary: dict | None, kind: str) -> list
 
 
 def encounters_of(decisions: list[dict], summary: dict | None, scale: Scale, bands: Bands,
-                  horizon_s: float, kind: str, credit: str = CREDIT_WINDOW,
-                  half_life_s: float = 30.0) -> list[Encounter]:
-    """Split one episode's decision lines into encounters and give each its return and failure.
-
-    The return-to-go of an encounter starting at tic t0: under CREDIT_WINDOW, the sum of the step
-    rewards of the decisions at tics t0 <= t < t0 + horizon; under CREDIT_DISCOUNTED, the sum of
-    every step reward from t0 to the episode's end, each weighted 0.5 ** ((t - t0) / half-life)."""
+                  horizon_s: float, kind: str) -> list[Encounter]:
+    """Split one episode's decision lines into encounters and give each its return and failure."""
     if not decisions:
         return []
     rewards = step_rewards(decisions, summary, kind)
@@ -468,7 +438,6 @@ def encounters_of(decisions: list[dict], summary: dict | None, scale: Scale, ban
         except KeyError:
             raise RecordError(f"decision {d.get('n')} names an unknown goal `{d.get('goal')}`") from None
     horizon = horizon_s * scale.tics_per_second
-    half_life = half_life_s * scale.tics_per_second
     died = (summary or {}).get("outcome") == DIED
     end_tic = tics[-1] + (tics[-1] - tics[-2] if len(tics) > 1 else 0)
     out: list[Encounter] = []
@@ -477,10 +446,7 @@ def encounters_of(decisions: list[dict], summary: dict | None, scale: Scale, ban
         if i < len(decisions) and (situations[i], goals[i]) == (situations[start], goals[start]):
             continue
         t0 = tics[start]
-        if credit == CREDIT_DISCOUNTED:
-            ret = sum(r * 0.5 ** ((t - t0) / half_life) for r, t in zip(rewards[start:], tics[start:]))
-        else:
-            ret = sum(r for r, t in zip(rewards[start:], tics[start:]) if t < t0 + horizon)
+        ret = sum(r for r, t in zip(rewards[start:], tics[start:]) if t < t0 + horizon)
         failed = died and end_tic <= t0 + horizon
         out.append(Encounter(situations[start], goals[start], int(decisions[start].get("n", start)),
                              i - start, ret, failed))
