@@ -13,9 +13,12 @@ record itself determines, and trusts no line's word for it:
   * each decision: numbered without gaps, game time not going back, and, from its own atoms,
     orders and scores: A(s), the receipts, A_O(s) or the fallback, the executed goal through
     spec.select, and the mask of the actuator's buttons;
-  * the summary: every figure the decisions determine (decision and trigger counts, damage by
-    source, the death's goal and last hit, the outcome the last decision shows, game time) is
-    re-derived and compared;
+  * the end line (vdsg-record/3): the engine's last report, after the last decision and within one
+    decision's game time of it, with an outcome exactly when the engine said the episode was over;
+  * the summary: every figure the decisions and the end line determine (decision and trigger
+    counts, damage by source, the death's goal and last hit, the outcome, the health at the end,
+    game time) is re-derived and compared. A `vdsg-record/2` record, written before the end line,
+    is still read; its outcome is held only to what its decisions show, and the report says so;
   * the end: a signature line (vdsg/signing.py) is checked with the public key given; without a
     signature, the record's integrity rests on its head, the last line's SHA-256, printed when the
     run ended. A torn last line (a full disk, a kill mid-write) is reported apart from tampering,
@@ -41,11 +44,13 @@ from vdsg.record_lines import (
     LINE_TYPES,
     ActionLine,
     DecisionLine,
+    EndLine,
     HeaderLine,
     IntakeLine,
     Line,
     LineError,
     OrderEntry,
+    READABLE_FORMATS,
     SignatureLine,
     SummaryLine,
     load_schema,
@@ -61,6 +66,7 @@ UNREADABLE = 2  # the record or the key could not be read at all (bad input, vds
 TORN = 3  # the last line was cut off mid-write (a full disk or a kill); the whole lines before it passed
 
 CLOSED = "closed"  # a Gymnasium wrapper's summary outcome (vdsg/doom/gymnasium_wrapper.py CLOSED)
+RUN_STOPPED_EARLY = (Outcome.INTERRUPTED.value, Outcome.ENGINE_FAILED.value)  # the referee's, not the engine's
 GAME_TIME_SLACK_S = 0.005  # the summary's game time is rounded to 0.01 s
 QUOTE_LIMIT = 80  # characters of a recorded value quoted in a sentence
 
@@ -141,7 +147,8 @@ class AuditReport:
                     f"until then its integrity rests on the head printed when the run ended")
         else:
             seal = "unsigned: its integrity rests on the head printed when the run ended (compare them)"
-        return printable(f"passed: {checked}{tail}; head SHA-256 {self.head}; {seal}")
+        notes = "".join(f"; {note}" for note in self.notes)
+        return printable(f"passed: {checked}{tail}; head SHA-256 {self.head}; {seal}{notes}")
 
     def to_json(self) -> dict:
         return {
@@ -312,8 +319,9 @@ def _check_format(entry: dict[str, Any]) -> None:
     if entry.get("type") != "header":
         raise _Bad(f"the first line is not a `{FORMAT}` header")
     found = entry.get("format")
-    if found != FORMAT:
-        raise _Bad(f"the record is of format `{quote(found)}`; this audit reads `{FORMAT}` only")
+    if found not in READABLE_FORMATS:
+        raise _Bad(f"the record is of format `{quote(found)}`; this audit reads "
+                   f"{' and '.join(f'`{f}`' for f in READABLE_FORMATS)} only")
 
 
 # --- replay ----------------------------------------------------------------------------------------
@@ -359,6 +367,7 @@ class _Replay:
         self.triggers = 0
         self.hits: list[dict] = []
         self.summary: SummaryLine | None = None
+        self.end_line: EndLine | None = None  # the engine's last report (vdsg-record/3)
         self.signature: SignatureLine | None = None
         self.trigger_actions = 0  # action lines whose sent buttons act as the trigger
         self.episodes = 0  # a wrapper's `episode start` notes
@@ -382,6 +391,8 @@ class _Replay:
             raise _Bad("a line after the summary (only a signature may follow it)")
         if not isinstance(typed, IntakeLine) and self.expected:
             raise _Bad(self._missing_verdict())
+        if self.end_line is not None and not isinstance(typed, SummaryLine):
+            raise _Bad(f"a {typed.TYPE} line after the end line (the engine's last report is followed by the summary)")
         if isinstance(typed, DecisionLine):
             self._decision(typed)
             self.report.decisions += 1
@@ -391,6 +402,8 @@ class _Replay:
         elif isinstance(typed, IntakeLine):
             self._intake(number, typed)
             self.report.events += 1
+        elif isinstance(typed, EndLine):
+            self._end(typed)
         elif isinstance(typed, SummaryLine):
             self._summary(typed)
             self.summary = typed
@@ -422,6 +435,10 @@ class _Replay:
                        f"audit runs under hashes to {ours} (audit it with the vdsg that wrote it, version "
                        f"`{quote(header.version, 40)}`, or the spec was edited)")
         self.header = header
+        if header.format != FORMAT:
+            self.report.notes.append(
+                f"a `{quote(header.format)}` record, written before the end line: its summary's outcome is held only "
+                f"to what its decisions show, not derived from the engine's last report")
         self.pending_header = list(header.orders)
         self.standing = _standing_orders_for(header)
 
@@ -529,6 +546,33 @@ class _Replay:
             raise _Bad(f"decision {d.n}'s damage `source` is not a string (got `{quote(d.damage.get('source'))}`)")
         self.hits.append(d.damage)
 
+    # the engine's last report ---------------------------------------------------------------------
+
+    def _end(self, e: EndLine) -> None:
+        """The end line (vdsg-record/3): after the last decision, at most one decision's game time
+        later, its outcome given exactly when the engine said the episode was over."""
+        header = self.header
+        if header.format != FORMAT:
+            raise _Bad(f"an end line in a `{quote(header.format)}` record (the end line came with `{FORMAT}`)")
+        if header.acts_as is not None:
+            raise _Bad("an end line in a Gymnasium wrapper's record (its episodes end in notes)")
+        decisions = self.report.decisions
+        if e.n != decisions:
+            raise _Bad(f"the end line follows {e.n} decisions; the record holds {decisions}")
+        if e.terminal != (e.outcome is not None):
+            raise _Bad("the end line says the engine ended the episode but gives no outcome" if e.terminal
+                       else f"the end line gives the outcome `{quote(e.outcome)}` but says the episode went on")
+        last = self.last
+        if last is not None:
+            if e.tic < last.tic:
+                raise _Bad(f"the end line at tic {e.tic}, before the last decision's tic {last.tic} "
+                           f"(game time does not go back)")
+            tpd = header.units.get("tics_per_decision")
+            if _is_count(tpd) and e.tic > last.tic + tpd:
+                raise _Bad(f"the end line at tic {e.tic} is more than one decision's game time after the last "
+                           f"decision's tic {last.tic} ({tpd} tics a decision)")
+        self.end_line = e
+
     # the summary -----------------------------------------------------------------------------------
 
     def _summary(self, s: SummaryLine) -> None:
@@ -568,6 +612,8 @@ class _Replay:
         if died:
             self._death(s.death, by_source)
         self._timed_out(s, decisions)
+        if header.format == FORMAT and header.acts_as is None:
+            self._outcome(s, decisions)
         if last is not None:
             units = header.units
             tps, tpd = units.get("tics_per_second"), units.get("tics_per_decision")
@@ -593,6 +639,39 @@ class _Replay:
         if s.returns is not None and list(s.returns) != self.returns:
             raise _Bad(f"the summary's returns are {quote(list(s.returns))}; the record's episode-end notes give "
                        f"{quote(self.returns)}")
+
+    def _outcome(self, s: SummaryLine, decisions: int) -> None:
+        """vdsg-record/3: the summary's outcome, health and game time are the end line's, the engine's
+        last report; where the engine said the episode went on, only the decision budget, an
+        interruption or an engine failure stopped the run."""
+        e = self.end_line
+        if e is None:
+            if decisions or s.outcome not in RUN_STOPPED_EARLY:
+                raise _Bad(f"the summary says `{quote(s.outcome)}` after {decisions} decisions, but no end line gives "
+                           f"the engine's last report (written before the summary whenever the engine answered)")
+            return
+        if e.terminal:
+            if s.outcome != e.outcome:
+                raise _Bad(f"the summary's outcome is `{quote(s.outcome)}`, but the engine reported `{quote(e.outcome)}` "
+                           f"(the end line)")
+        elif s.outcome not in (Outcome.TIMED_OUT.value, *RUN_STOPPED_EARLY):
+            raise _Bad(f"the summary's outcome is `{quote(s.outcome)}`, but the engine reported the episode going on "
+                       f"(the end line): only the decision budget, an interruption or an engine failure stops it there")
+        elif s.outcome == Outcome.TIMED_OUT.value:
+            budget = self.header.max_decisions
+            if budget is None or decisions < budget:
+                raise _Bad(f"the summary says the run timed out, but the engine reported the episode going on (the end "
+                           f"line) and {decisions} decisions are within the budget "
+                           f"{'(none)' if budget is None else f'of {budget}'}")
+        if s.outcome in RUN_STOPPED_EARLY and not s.error:
+            raise _Bad(f"the summary's outcome is `{quote(s.outcome)}` but it gives no `error` saying why")
+        if s.health_end != e.health:
+            raise _Bad(f"the summary's health at the end is {quote(s.health_end)}; the engine's last report (the end "
+                       f"line) gives {e.health:g}")
+        tps = self.header.units.get("tics_per_second")
+        if _positive(tps) and abs(s.game_time_s - round(e.tic / tps, 2)) > 1e-9:
+            raise _Bad(f"the summary's game time is {s.game_time_s:g} s; the engine's last report (the end line) is at "
+                       f"tic {e.tic}, {round(e.tic / tps, 2):g} s")
 
     def _timed_out(self, s: SummaryLine, decisions: int) -> None:
         """`timed out` means the decision budget was spent, or game time reached the header's limit."""
@@ -632,7 +711,7 @@ class _Replay:
         self.report.signed_by = line.key_id
         if self.key is None:
             return
-        problem = self.key.problem(line, prev, number - 1, self.size)
+        problem = self.key.problem(line, prev, number - 1, self.size, self.header.format)
         if problem is not None:
             raise _Bad(f"the signature does not hold: {problem}")
         self.report.signature_checked = True

@@ -21,13 +21,15 @@ from dataclasses import dataclass, field, fields
 from importlib import resources
 from typing import Any, Callable, ClassVar, Sequence
 
+from vdsg.engines.base import Outcome
 from vdsg.errors import RecordError
 from vdsg.spec import GOALS, NO_GOAL, NO_WEAPON, WEAPONS, Atoms, Goal, Kind, Order, Status, weapon_name
 from vdsg.spec.atoms import BOOLEAN_ATOMS
 from vdsg.spec.buttons import BUTTONS, from_names, pressed_names
 from vdsg.spec.mask import ButtonVector, MaskedCommand
 
-FORMAT = "vdsg-record/2"
+FORMAT = "vdsg-record/3"  # what this vdsg writes: /2 plus the `end` line (docs/record.md, "Formats")
+READABLE_FORMATS = ("vdsg-record/2", FORMAT)  # what it reads and audits
 CHAIN_KEY = "prev"  # written by RecordWriter on every line: the SHA-256 of the line before
 
 
@@ -463,7 +465,8 @@ def parse_line(data: Any) -> "Line":
 class HeaderLine(Line):
     """The first line: what ran, under which spec, on which engine, with which orders."""
 
-    format: str = json_field(STRING, doc="the record format, `vdsg-record/2`")
+    format: str = json_field(one_of(READABLE_FORMATS), doc="the record format, `vdsg-record/3` (a `vdsg-record/2` record, without"
+                             " the `end` line, is still read)")
     version: str = json_field(STRING, doc="the vdsg version that wrote the record")
     spec_hash: str = json_field(SHA256, doc="SHA-256 over the spec's source files")
     engine: dict = json_field(OBJECT, doc="the engine's own description of itself (`engine` names it)")
@@ -620,6 +623,25 @@ class NoteLine(Line):
                                    doc="at an episode's end: how Gymnasium says it ended")
 
 
+ENGINE_OUTCOMES = tuple(o.value for o in Outcome)
+
+
+@line_type("end")
+@dataclass(frozen=True)
+class EndLine(Line):
+    """The engine's last report, written when the loop stops, before the summary: the observation no
+    decision was made on (the one that ended the episode, or the last one when the decision budget,
+    an interruption or an engine failure stopped it). The audit derives the summary's outcome, game
+    time and health from it."""
+
+    n: int = json_field(INTEGER, doc="the decisions taken before it (the record's decision count)")
+    tic: int = json_field(INTEGER, doc="the engine's tic at its last observation")
+    terminal: bool = json_field(BOOLEAN, doc="the engine reported the episode over")
+    outcome: str | None = json_field(nullable(one_of(ENGINE_OUTCOMES)),
+                                     doc="the engine's own outcome when `terminal` (null otherwise)")
+    health: float = json_field(NUMBER, doc="health at the last observation, engine points")
+
+
 @line_type("summary")
 @dataclass(frozen=True)
 class SummaryLine(Line):
@@ -675,9 +697,10 @@ class SignatureLine(Line):
     signature: str = json_field(HEX_SIGNATURE, doc="the Ed25519 signature (hex) of the signed statement")
 
 
-def signed_statement(head: str, lines: int, size: int) -> bytes:
-    """The exact bytes a record's signature signs: the format, the head, the line count and byte length."""
-    return f"{FORMAT} signature\nhead {head}\nlines {lines}\nbytes {size}\n".encode("ascii")
+def signed_statement(head: str, lines: int, size: int, record_format: str = FORMAT) -> bytes:
+    """The exact bytes a record's signature signs: the record's format (its header's), the head, the line
+    count and byte length."""
+    return f"{record_format} signature\nhead {head}\nlines {lines}\nbytes {size}\n".encode("ascii")
 
 
 def record_schema() -> dict:

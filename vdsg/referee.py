@@ -32,6 +32,7 @@ from vdsg.record import RecordWriter, header_identity
 from vdsg.record_lines import (
     CommandEntry,
     DecisionLine,
+    EndLine,
     HeaderLine,
     IntakeLine,
     Line,
@@ -344,6 +345,10 @@ class Referee:
         if self.record is not None:
             summary["record"] = str(self.record.path)
             try:
+                if obs is not None:  # the engine's last report: the audit derives the outcome from it
+                    self.record.write(EndLine(n=self._decisions, tic=obs.tic, terminal=obs.terminal,
+                                              outcome=obs.outcome.value if obs.outcome is not None else None,
+                                              health=obs.health))
                 self.record.write(SummaryLine.from_json(summary))
                 # No line follows the summary to carry its hash: the head is said instead, so a
                 # copy kept elsewhere (the console, a bench's JSON) covers the last line too.

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from vdsg.errors import VdsgError
-from vdsg.record_lines import SIGNATURE_ALGORITHM, SignatureLine, signed_statement
+from vdsg.record_lines import FORMAT, SIGNATURE_ALGORITHM, SignatureLine, signed_statement
 
 PRIVATE_NAME = "vdsg-record.key"
 PUBLIC_NAME = "vdsg-record.pub"
@@ -60,8 +60,8 @@ class Signer:
         """The public half, to check what this key signed."""
         return Verifier(self.private.public_key())
 
-    def signature_line(self, head: str, lines: int, size: int) -> SignatureLine:
-        signature = self.private.sign(signed_statement(head, lines, size))
+    def signature_line(self, head: str, lines: int, size: int, record_format: str = FORMAT) -> SignatureLine:
+        signature = self.private.sign(signed_statement(head, lines, size, record_format))
         return SignatureLine(algorithm=SIGNATURE_ALGORITHM, key_id=self.key_id, head=head, lines=lines,
                              bytes=size, signature=signature.hex())
 
@@ -77,8 +77,10 @@ class Verifier:
     def key_id(self) -> str:
         return key_id(self.public)
 
-    def problem(self, line: SignatureLine, head: str, lines: int, size: int) -> str | None:
-        """Why the signature line does not vouch for the record before it (None when it does)."""
+    def problem(self, line: SignatureLine, head: str, lines: int, size: int,
+                record_format: str = FORMAT) -> str | None:
+        """Why the signature line does not vouch for the record before it (None when it does);
+        `record_format`: the format its header names (the signed statement begins with it)."""
         *_, invalid = _crypto()
         if line.key_id != self.key_id:
             return (f"the record is signed by key {line.key_id[:16]}…, not by the key given "
@@ -88,7 +90,7 @@ class Verifier:
             return (f"the signature line claims head {line.head[:16]}…, {line.lines} lines, {line.bytes} bytes; "
                     f"the record before it has head {head[:16]}…, {lines} lines, {size} bytes")
         try:
-            self.public.verify(bytes.fromhex(line.signature), signed_statement(head, lines, size))
+            self.public.verify(bytes.fromhex(line.signature), signed_statement(head, lines, size, record_format))
         except invalid:
             return "the Ed25519 signature does not verify with the key given: the signed statement was altered"
         return None

@@ -221,6 +221,25 @@ def _summary_outcome_exit(lines):
     return s + 1
 
 
+def _end_and_summary_outcome_exit(lines):
+    """The engine's last report and the summary rewritten together: nothing else says how it ended."""
+    e, s = index_of(lines, "end"), index_of(lines, "summary")
+    lines[e]["outcome"] = lines[s]["outcome"] = "exit reached"
+    return s + 1
+
+
+def _end_line_removed(lines):
+    del lines[index_of(lines, "end")]
+    return index_of(lines, "summary") + 1
+
+
+def _downgraded_to_format_2(lines):
+    """Relabelled as a record of the format before the end line, the end line dropped, the outcome rewritten."""
+    lines[0]["format"] = "vdsg-record/2"
+    _end_line_removed(lines)
+    return _summary_outcome_exit(lines)
+
+
 def _summary_died(lines):
     s = index_of(lines, "summary")
     lines[s]["outcome"] = "died"
@@ -260,6 +279,7 @@ def _last_decisions_cut(lines):
         del lines[i]
     summary = lines[index_of(lines, "summary")]
     summary["decisions"] -= len(cut)
+    lines[index_of(lines, "end")]["n"] -= len(cut)
     summary["trigger_decisions"] -= sum("trigger" in g["masked"]["pressed"] for g in gone)
     table: dict = {}
     for i in decisions(lines):
@@ -270,7 +290,7 @@ def _last_decisions_cut(lines):
             row["hits"] += 1
             row["in_view"] += int(hit["in_view"])
     summary["damage_by_source"] = table
-    return index_of(lines, "summary") + 1
+    return index_of(lines, "end") + 1
 
 
 def _line_after_summary(lines):
@@ -319,14 +339,20 @@ TAMPERINGS: tuple[Tampering, ...] = (
     Tampering("move the intake line to a later decision", _intake_moved_later, "an intake line for decision 3"),
     Tampering("change `spec_hash`", _spec_hash, "ran under another spec"),
     Tampering("change the summary's outcome to `exit reached`", _summary_outcome_exit,
+              "but the engine reported `timed out`"),
+    Tampering("remove the end line (the engine's last report)", _end_line_removed, "no end line gives"),
+    Tampering("change the outcome in the end line and the summary together", _end_and_summary_outcome_exit,
               "", caught=False),
+    Tampering("relabel the record `vdsg-record/2`, remove the end line, outcome `exit reached`",
+              _downgraded_to_format_2, "", caught=False),
     Tampering("change the summary's outcome to `died`", _summary_died, "gives no `death`"),
     Tampering("change the summary's decision count", _summary_decisions, "the record holds"),
     Tampering("raise the header's time limit", _time_limit_raised, "short of the limit"),
     Tampering("change the summary's trigger count", _summary_triggers, "trigger decisions"),
     Tampering("halve the summary's damage by source", _summary_damage, "damage by source"),
     Tampering("zero the summary's damage taken", _summary_damage_taken, "damage entries already add up"),
-    Tampering("cut the last ten decisions, summary counts and damage fitted", _last_decisions_cut, "game time"),
+    Tampering("cut the last ten decisions, end line and summary counts and damage fitted", _last_decisions_cut,
+              "more than one decision's game time"),
     Tampering("add a line after the summary", _line_after_summary, "a line after the summary"),
     Tampering("crafted `scores: [1.0]`", _crafted_scores, "one per goal"),
     Tampering("crafted `pressed: [1]`", _crafted_pressed, "masked.pressed[0]"),

@@ -22,7 +22,7 @@ from typing import Any
 
 from vdsg.engines.base import Units
 from vdsg.errors import RecordError
-from vdsg.record_lines import (FORMAT, ActionLine, DecisionLine, HeaderLine, IntakeLine, LineError, NoteLine, SummaryLine,
+from vdsg.record_lines import (FORMAT, READABLE_FORMATS, ActionLine, DecisionLine, HeaderLine, IntakeLine, LineError, NoteLine, SummaryLine,
                                parse_line)
 import numpy as np
 
@@ -121,8 +121,9 @@ def _check_first(obj: Any, path: Path) -> None:
     if not isinstance(obj, dict) or obj.get("type") != "header":
         raise RecordError(f"the first line of `{path}` is not a record header; not a `{FORMAT}` record")
     found = obj.get("format")
-    if found != FORMAT:
-        raise RecordError(f"`{path}` is a `{found}` record; this vdsg reads `{FORMAT}` only")
+    if found not in READABLE_FORMATS:
+        raise RecordError(f"`{path}` is a `{found}` record; this vdsg reads "
+                          f"{' and '.join(f'`{f}`' for f in READABLE_FORMATS)} only")
 
 
 def _is_number(value: Any) -> bool:

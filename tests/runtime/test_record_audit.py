@@ -154,7 +154,7 @@ def test_a_record_of_another_format_is_refused_in_one_line(tmp_path):
     rechain(path, lines)
     report = audit(path)
     assert report.first_bad_line == 1
-    assert report.problem == "the record is of format `vdsg-record/1`; this audit reads `vdsg-record/2` only"
+    assert report.problem == "the record is of format `vdsg-record/1`; this audit reads `vdsg-record/2` and `vdsg-record/3` only"
 
 
 @pytest.mark.parametrize("edit, named", [
