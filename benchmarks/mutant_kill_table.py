@@ -5,12 +5,18 @@ kills it (any obligation does). Equivalent mutants (no obligation can tell them 
 the reason in mutants.py) are listed apart. `--proofs-ref REF` runs the obligations of another
 commit (its proofs/ read with `git show`) against the same mutants: the "before" column.
 
-    .venv/bin/python benchmarks/mutant_kill_table.py [--proofs-ref main] [--jobs 2] [--json]
+    .venv/bin/python benchmarks/mutant_kill_table.py [--proofs-ref main] [--jobs 2] [--json | --markdown]
+
+Every obligation is asked of every mutant (so the table says which obligations kill it, not only
+whether one does); a counterexample is replayed through the concrete spec as check-spec does, but
+not shrunk first (`discharge(readable=False)`: the same verdict, without the readable form no one
+reads here).
 """
 
 from __future__ import annotations
 
 import argparse
+import inspect
 import json
 import os
 import platform
@@ -51,10 +57,27 @@ def kills(args: tuple[int, str | None]) -> tuple[int, list[str], float]:
     from vdsg.proofs.discharge import COUNTEREXAMPLE, discharge
     from vdsg.proofs.registry import OBLIGATIONS
 
-    started = time.perf_counter()
+    started = time.process_time()
     with MUTANTS[index].applied():
-        killed = [ob.id for ob in OBLIGATIONS if discharge(ob).status == COUNTEREXAMPLE]
-    return index, killed, time.perf_counter() - started
+        killed = [ob.id for ob in OBLIGATIONS if _discharge(discharge, ob).status == COUNTEREXAMPLE]
+    return index, killed, time.process_time() - started
+
+
+def _discharge(discharge, obligation):
+    if "readable" in inspect.signature(discharge).parameters:
+        return discharge(obligation, readable=False)
+    return discharge(obligation)  # the proofs of an older commit (--proofs-ref) shrink every counterexample
+
+
+def markdown(real, equivalent, killed_n: int, header: str) -> None:
+    print(header + "\n")
+    print("| mutant of spec/ | killed by check-spec | obligations that kill it |")
+    print("|---|---|---|")
+    for m, k in real:
+        print(f"| {m.name.replace('|', chr(92) + '|')} | {'yes' if k else '**no**'} | {len(k)}: {', '.join(k) or '—'} |")
+    for m, k in equivalent:
+        print(f"| {m.name} | equivalent: {m.equivalent} | {len(k)}{': ' + ', '.join(k) if k else ''} |")
+    print(f"\nkilled by check-spec alone: {killed_n} of {len(real)} non-equivalent mutants; {len(equivalent)} equivalent")
 
 
 def main() -> int:
@@ -62,29 +85,38 @@ def main() -> int:
     parser.add_argument("--proofs-ref", metavar="REF", help="the obligations of this commit instead of the working tree's")
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--json", action="store_true")
+    parser.add_argument("--markdown", action="store_true", help="the table as markdown, for the README")
+    parser.add_argument("--mutant", metavar="I", type=int, action="append", default=[],
+                        help="only the mutant at this index of proofs/mutants.py MUTANTS (repeatable; to time one)")
     args = parser.parse_args()
 
     started = time.perf_counter()
     rows = []
     with ProcessPoolExecutor(max_workers=args.jobs) as pool:
-        for index, killed, seconds in pool.map(kills, [(i, args.proofs_ref) for i in range(len(MUTANTS))]):
+        for index, killed, seconds in pool.map(kills, [(i, args.proofs_ref) for i in (args.mutant or range(len(MUTANTS)))]):
             rows.append((index, killed, seconds))
-            if not args.json:  # progress on stderr: a full table takes minutes on a busy machine
-                print(f"[{len(rows)}/{len(MUTANTS)}] {MUTANTS[index].name}: {', '.join(killed) or '-'} ({seconds:.0f} s)",
+            if not (args.json or args.markdown):  # progress on stderr: a full table takes minutes on a busy machine
+                print(f"[{len(rows)}/{len(args.mutant) or len(MUTANTS)}] {MUTANTS[index].name}: {', '.join(killed) or '-'} ({seconds:.0f} s CPU)",
                       file=sys.stderr, flush=True)
     rows.sort()
     wall = time.perf_counter() - started
+    cpu = sum(seconds for _, _, seconds in rows)
     real = [(MUTANTS[i], killed) for i, killed, _ in rows if MUTANTS[i].equivalent is None]
     equivalent = [(MUTANTS[i], killed) for i, killed, _ in rows if MUTANTS[i].equivalent is not None]
     killed_n = sum(bool(k) for _, k in real)
     if args.json:
         json.dump({"proofs": args.proofs_ref or "working tree", "mutants": [
             {"mutant": m.name, "killed_by": k, "killed": bool(k), "equivalent": m.equivalent} for m, k in real + equivalent
-        ], "killed": killed_n, "non_equivalent": len(real), "seconds": round(wall, 1)}, sys.stdout, indent=2, ensure_ascii=False)
+        ], "killed": killed_n, "non_equivalent": len(real), "seconds": round(wall, 1), "cpu_seconds": round(cpu, 1)}, sys.stdout, indent=2, ensure_ascii=False)
         print()
         return 0
-    print(f"mutant kill table: obligations of {args.proofs_ref or 'the working tree'}; "
-          f"{platform.machine()}, {os.cpu_count()} cores, load {os.getloadavg()[0]:.1f}, {wall:.0f} s wall, {args.jobs} jobs")
+    header = (f"mutant kill table: obligations of {args.proofs_ref or 'the working tree'}; "
+              f"{platform.machine()}, {os.cpu_count()} cores, load {os.getloadavg()[0]:.1f}, {wall:.0f} s wall, "
+              f"{cpu:.0f} s CPU, {args.jobs} jobs")
+    if args.markdown:
+        markdown(real, equivalent, killed_n, header)
+        return 0
+    print(header)
     width = max(len(m.name) for m in MUTANTS)
     print(f"{'mutant':{width}}  killed by check-spec  obligations that kill it")
     for m, k in real:

@@ -172,8 +172,13 @@ def make_solver(timeout_s: float) -> Any:
     return solver
 
 
-def discharge(obligation: Obligation, timeout_s: float = DEFAULT_TIMEOUT_S, query: Query | None = None) -> Result:
-    """Prove one obligation or return its replayed counterexample (`query`: one already posed)."""
+def discharge(obligation: Obligation, timeout_s: float = DEFAULT_TIMEOUT_S, query: Query | None = None, *,
+              readable: bool = True) -> Result:
+    """Prove one obligation or return its replayed counterexample (`query`: one already posed).
+
+    `readable`: shrink a counterexample before replaying it (a person reads it). Without, the first
+    model the solver finds is replayed as it is: the same verdict (a counterexample is reported only
+    when its replay fails the same parts), found faster, for callers that count kills."""
     query = query or pose(obligation)
     started = time.perf_counter()
     solver = make_solver(timeout_s)
@@ -184,7 +189,7 @@ def discharge(obligation: Obligation, timeout_s: float = DEFAULT_TIMEOUT_S, quer
         return Result(obligation, PROVED, build_s, solve_s, vacuous=query.vacuous)
     if answer != z3.sat:
         return Result(obligation, UNKNOWN, build_s, solve_s, vacuous=query.vacuous)
-    example = replay(query, shrink(query, timeout_s))
+    example = replay(query, shrink(query, timeout_s) if readable else solver.model())
     status = COUNTEREXAMPLE if example.reproduced else ENCODING_ERROR
     return Result(obligation, status, build_s, solve_s, example, vacuous=query.vacuous)
 
