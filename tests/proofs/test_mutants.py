@@ -19,7 +19,7 @@ CAUGHT = [m for m in MUTANTS if m.caught_by is not None]
 def test_mutant_is_caught(mutant, monkeypatch):
     obligation = BY_ID[mutant.caught_by]
     mutant.inject(monkeypatch)
-    result = discharge(obligation)
+    result = discharge(obligation, readable=False)  # not shrunk: test_obligations.py tests the shrinking
     assert result.status == COUNTEREXAMPLE, result.status
     example = result.counterexample
     assert example.reproduced and example.failed

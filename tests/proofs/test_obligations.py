@@ -11,7 +11,7 @@ import z3
 
 from vdsg.cli import main
 from vdsg.proofs import discharge as discharge_mod
-from vdsg.proofs.discharge import COUNTEREXAMPLE, ENCODING_ERROR, PROVED, discharge, discharge_all
+from vdsg.proofs.discharge import COUNTEREXAMPLE, ENCODING_ERROR, PROVED, discharge
 from vdsg.proofs.l_contradiction import unsat_core
 from vdsg.proofs.registry import BY_ID, OBLIGATIONS
 from vdsg.spec import Goal, Weapon, forbid_goal, forbid_weapon, hold_fire, hold_position, only_goal, use_only
@@ -23,8 +23,9 @@ OBLIGATION_PREFIXES = ("p1_", "p2_", "p3_", "o_", "l_")
 
 
 @pytest.fixture(scope="module")
-def results():
-    return {r.obligation.id: r for r in discharge_all(OBLIGATIONS)}
+def results(proved):
+    """Each obligation's result, proved once per session (conftest.py)."""
+    return {ob_id: result for ob_id, (_, result) in proved.items()}
 
 
 @pytest.mark.parametrize("obligation", [ob.id for ob in OBLIGATIONS])
@@ -40,7 +41,7 @@ def test_registry_lists_every_obligation_module_once():
         assert importlib.import_module(f"vdsg.proofs.{name}").OBLIGATION.id == name
 
 
-def test_check_spec_prints_the_table_and_exits_0(capsys):
+def test_check_spec_prints_the_table_and_exits_0(capsys, reuse_proofs):
     assert main(["check-spec"]) == 0
     out = capsys.readouterr().out
     assert out.splitlines()[0].split() == ["obligation", "proposition", "result", "time", "vacuous"]
@@ -50,7 +51,7 @@ def test_check_spec_prints_the_table_and_exits_0(capsys):
     assert f"{len(OBLIGATIONS)} of {len(OBLIGATIONS)} obligations proved" in out
 
 
-def test_check_spec_json(capsys):
+def test_check_spec_json(capsys, reuse_proofs):
     assert main(["check-spec", "--json", "--only", "p1_narrow", "--only", "p3_receipt_iff"]) == 0
     doc = json.loads(capsys.readouterr().out)
     assert doc["proved"] is True
@@ -58,7 +59,7 @@ def test_check_spec_json(capsys):
     assert all(o["result"] == "proved" and o["seconds"] >= 0 for o in doc["obligations"])
 
 
-def test_smt2_files_are_rechecked_unsat_by_a_fresh_solver(tmp_path, capsys):
+def test_smt2_files_are_rechecked_unsat_by_a_fresh_solver(tmp_path, capsys, reuse_proofs):
     assert main(["check-spec", "--smt2", str(tmp_path / "smt")]) == 0
     files = sorted((tmp_path / "smt").glob("*.smt2"))
     assert [f.stem for f in files] == sorted(ob.id for ob in OBLIGATIONS)
@@ -174,9 +175,9 @@ def test_an_undecided_obligation_fails(monkeypatch, capsys):
 
 
 @pytest.mark.parametrize("obligation", [ob.id for ob in OBLIGATIONS])
-def test_no_part_is_true_before_the_solver_runs(obligation):
+def test_no_part_is_true_before_the_solver_runs(obligation, proved):
     """A part that folds and z3-simplifies to `true` cannot fail: it proves nothing about the spec."""
-    query = discharge_mod.pose(BY_ID[obligation])
+    query = proved[obligation][0]  # discharge_mod.pose(BY_ID[obligation]), posed once per session
     assert query.vacuous == ()
     assert not z3.is_true(z3.simplify(z3.And(*query.parts.values())))
 

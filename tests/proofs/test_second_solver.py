@@ -10,12 +10,16 @@ from vdsg.proofs.discharge import DEFAULT_TIMEOUT_S
 from vdsg.proofs.registry import OBLIGATIONS
 from vdsg.proofs.second_solver import available, check
 
+from .conftest import answers_reused
+
 
 @pytest.fixture(scope="module")
-def smt2_dir(tmp_path_factory):
+def smt2_dir(tmp_path_factory, proved):
+    """The files check-spec writes, the obligations proved once per session (conftest.py)."""
     folder = tmp_path_factory.mktemp("smt2")
     ids = [arg for ob in OBLIGATIONS for arg in ("--only", ob.id)]
-    assert main(["check-spec", "--json", "--smt2", str(folder), *ids]) == 0
+    with answers_reused(proved):
+        assert main(["check-spec", "--json", "--smt2", str(folder), *ids]) == 0
     return folder
 
 
