@@ -43,7 +43,8 @@ def describe(path: Path) -> None:
     lines = [json.loads(line) for line in path.read_bytes().splitlines()]
     kinds = [line["type"] for line in lines]
     print(f"record {path}: {len(lines)} lines — 1 header, {kinds.count('decision')} decisions, "
-          f"{kinds.count('intake')} intake events, {kinds.count('summary')} summary")
+          f"{kinds.count('intake')} intake events, {kinds.count('end')} end (the engine's last report), "
+          f"{kinds.count('summary')} summary")
     middle = next(line for line in lines if line["type"] == "decision" and line["n"] == kinds.count("decision") // 2)
     receipts = "; ".join(f"`{r['order']}` {r['status']}" + (f" ({r['reason']})" if r["reason"] else "")
                          for r in middle["receipts"])
