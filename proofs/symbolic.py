@@ -41,6 +41,15 @@ class ProofLogic(Z3Logic):
     same Z3 connective (tests/differential checks this backend against BOOL and against Z3Logic).
     """
 
+    def __init__(self) -> None:
+        super().__init__()
+        # Connectives already built, by their operands' addresses: Z3 shares equal terms, so
+        # And(a, b) is the same term whenever it is built; the spec asks for the same connective of
+        # the same operands over and over (every order's removes() in every obligation), and building
+        # it again in Python was most of the time a query took to pose. The operands are kept alive
+        # here, so an address is never reused for another term while it is a key.
+        self._built: dict[tuple, Any] = {}
+
     def true(self) -> Any:
         return True
 
@@ -51,16 +60,47 @@ class ProofLogic(Z3Logic):
         kept = [x for x in xs if x is not True]
         if any(x is False for x in kept):
             return False
-        return True if not kept else kept[0] if len(kept) == 1 else self._z3.And(*kept)
+        return True if not kept else kept[0] if len(kept) == 1 else self._connective("and", self._z3.And, kept)
 
     def or_(self, *xs: Any) -> Any:
         kept = [x for x in xs if x is not False]
         if any(x is True for x in kept):
             return True
-        return False if not kept else kept[0] if len(kept) == 1 else self._z3.Or(*kept)
+        return False if not kept else kept[0] if len(kept) == 1 else self._connective("or", self._z3.Or, kept)
 
     def not_(self, x: Any) -> Any:
-        return (not x) if isinstance(x, bool) else self._z3.Not(x)
+        return (not x) if isinstance(x, bool) else self._connective("not", self._z3.Not, (x,))
+
+    def ite(self, c: Any, a: Any, b: Any) -> Any:
+        if isinstance(c, bool):
+            return a if c else b
+        return self._connective("ite", self._z3.If, (c, a, b))
+
+    def _connective(self, name: str, build: Any, operands: Any) -> Any:
+        key = _operand_key(name, operands)
+        if key is None:
+            return build(*operands)
+        found = self._built.get(key)
+        if found is None:
+            found = self._built[key] = (build(*operands), operands)
+        return found[0]
+
+
+def _operand_key(name: str, operands: Any) -> tuple | None:
+    """(name, one entry per operand): a Z3 term by its address (equal terms share one), a Python bool or
+    int by its type and value; None when an operand is anything else (the connective is then built
+    without being kept)."""
+    key: list[Any] = [name]
+    for x in operands:
+        if isinstance(x, z3.AstRef):
+            key.append(x.ast.value)
+        elif isinstance(x, bool):
+            key.append(("bool", x))
+        elif isinstance(x, int):
+            key.append(("int", x))
+        else:
+            return None
+    return tuple(key)
 
 
 LG = ProofLogic()
