@@ -6,6 +6,11 @@ CPU time (user + system, start-up and imports included), with the load average b
 on a shared machine the wall time depends on the other processes, the CPU time much less.
 
     .venv/bin/python benchmarks/check_spec_time.py [--runs 5]
+    .venv/bin/python benchmarks/check_spec_time.py --pose-ab 3   # the proofs' term keeping, on and off
+
+`--pose-ab N`: in this one process, pose every obligation with the proofs' logic keeping the
+connectives it builds (proofs/symbolic.py ProofLogic) and without (each built afresh), alternating,
+N rounds; prints the CPU seconds of each and their ratio (side by side, so the load weighs on both).
 """
 
 from __future__ import annotations
@@ -40,10 +45,42 @@ def one_run(vdsg: str) -> tuple[float, float, dict]:
     return wall, cpu, json.loads(done.stdout)
 
 
+def pose_ab(rounds: int) -> int:
+    from vdsg.proofs import symbolic
+    from vdsg.proofs.discharge import pose
+    from vdsg.proofs.registry import OBLIGATIONS
+
+    keeping = symbolic.ProofLogic._connective
+
+    def afresh(self, name, build, operands):
+        return build(*operands)
+
+    seconds: dict[str, list[float]] = {"kept": [], "afresh": []}
+    load_before = os.getloadavg()[0]
+    for _ in range(rounds):
+        for label, connective in (("afresh", afresh), ("kept", keeping)):
+            symbolic.ProofLogic._connective = connective
+            symbolic.LG._built.clear()
+            started = time.process_time()
+            for ob in OBLIGATIONS:
+                pose(ob)
+            seconds[label].append(time.process_time() - started)
+    symbolic.ProofLogic._connective = keeping
+    kept, afresh_s = statistics.median(seconds["kept"]), statistics.median(seconds["afresh"])
+    print(f"posing {len(OBLIGATIONS)} obligations, {rounds} rounds, load {load_before:.2f} before, "
+          f"{os.getloadavg()[0]:.2f} after: connectives kept {kept:.2f} s of CPU (median; "
+          f"{', '.join(f'{x:.2f}' for x in seconds['kept'])}), built afresh {afresh_s:.2f} s "
+          f"({', '.join(f'{x:.2f}' for x in seconds['afresh'])}): {afresh_s / kept:.1f} times less")
+    return 0
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--runs", type=int, default=5)
+    parser.add_argument("--pose-ab", type=int, metavar="ROUNDS", help="compare posing with and without the term keeping")
     args = parser.parse_args()
+    if args.pose_ab:
+        return pose_ab(args.pose_ab)
     vdsg = str(Path(sys.executable).with_name("vdsg"))
     load_before = os.getloadavg()[0]
     measured = [one_run(vdsg) for _ in range(args.runs)]
