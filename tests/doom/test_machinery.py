@@ -105,3 +105,24 @@ def test_a_step_says_where_to_stand_and_which_way_to_face():
     x, y = switch.stand[0]
     assert 0 < x <= 64 and switch.aim[0] == 0.0 and 96 <= switch.aim[1] <= 160  # on the switch
     assert 90 < switch.facing_deg < 270  # facing west, at the switch
+
+
+def test_a_strip_two_radii_wide_between_higher_floors_is_bridged():
+    # A 32-unit strip 24 below the floor before it, 8 below the one after: the body's box always
+    # overlaps one of the higher floors, so the engine steps 0 → 8 and never climbs out of the strip.
+    rooms = [Room(0, 0, 264, 256), Room(264, 0, 296, 256, floor=-24), Room(296, 0, 552, 256, floor=8)]
+    plan = _plan(rooms, [Special(552, 112, 552, 144, EXIT_SWITCH, front=2)])
+    assert plan.reachable and [s.kind for s in plan.steps] == ["exit"]
+    wider = [rooms[0], Room(264, 0, 328, 256, floor=-24), Room(328, 0, 584, 256, floor=8)]
+    assert not _plan(wider, [Special(584, 112, 584, 144, EXIT_SWITCH, front=2)]).reachable
+
+
+def test_two_switches_raising_one_floor_by_a_fixed_amount_add_up():
+    # The pit is 64 deep; each switch raises its floor 32 from where it is: both are needed.
+    rooms = [Room(0, 0, 256, 256), Room(256, 0, 384, 256, floor=-64, tag=5), Room(384, 0, 640, 256)]
+    exit_switch = Special(640, 112, 640, 144, EXIT_SWITCH, front=2)
+    one = [Special(0, 96, 0, 160, 14, tag=5, front=0), exit_switch]
+    assert not _plan(rooms, one).reachable
+    two = one + [Special(0, 16, 0, 64, 14, tag=5, front=0)]
+    plan = _plan(rooms, two)
+    assert [s.kind for s in plan.steps] == ["switch", "switch", "exit"]

@@ -5,9 +5,12 @@ The rules, in DOOM's terms (every threshold comes from a Body, see `doom_body`):
   the body's radius of a wall (exact point-to-segment distance, so a 48-unit passage stays open);
 - a solid thing (a column, a lamp, a barrel...) blocks the cells whose centre is closer than the sum
   of the two radii on both axes (the engine collides actors as boxes);
-- the body standing at a cell touches every sector within its radius; its floor there is the
-  highest of their floors and its ceiling the lowest of their ceilings (as the engine does with
-  the player's box);
+- the body standing at a cell touches every sector within its radius, a line exactly a radius
+  away included; its floor there is the highest of their floors and its ceiling the lowest of
+  their ceilings (as the engine does with the player's box). The edge counts because the body
+  never rests exactly on a cell centre: a strip exactly two radii wide between two higher floors
+  (a stair of alternating heights) is bridged in the engine, the box always overlapping a higher
+  neighbour, and a cell centre in its middle must see those neighbours too;
 - a move may climb at most `climb` and needs `height` of headroom, so a high step is a one-way
   edge (dropping is always allowed) and a low gap is closed;
 - a door sector is planned as open (ceiling at its open height) and its cells are protected: a
@@ -147,7 +150,8 @@ class DoomGrid:
         return blocked
 
     def _build_incidence(self) -> None:
-        """(cell, sector) pairs: every sector within the body's radius of each free cell centre."""
+        """(cell, sector) pairs: every sector within the body's radius (inclusive) of each free cell
+        centre."""
         grid = self.grid
         cells = [np.flatnonzero(grid.free)]
         sectors = [self.centre_sector.reshape(-1)[cells[0]]]
@@ -155,7 +159,8 @@ class DoomGrid:
                     and not ln.impassable]
         segs = np.array([(*ln.v1, *ln.v2) for ln in passable], dtype=float).reshape(-1, 4)
         for index, rows, cols in points_near_segments(grid.centres_x(), grid.centres_y(),
-                                                      grid.origin, grid.cell, segs, self.body.radius):
+                                                      grid.origin, grid.cell, segs, self.body.radius,
+                                                      inclusive=True):
             flat = rows * grid.nx + cols
             flat = flat[grid.free.reshape(-1)[flat]]
             for sector in (passable[index].front, passable[index].back):

@@ -201,6 +201,9 @@ class LevelPlanner:
         for line in fired:
             for sector, states in self.machinery.mechanisms[line].heights.items():
                 avail.setdefault(sector, set()).update(states)
+        for sector in self.machinery.stacks:  # fixed-amount raises add up
+            if sector in avail:
+                avail[sector].update(self.machinery.stacked_heights(sector, fired))
         return {s: tuple(sorted(v)) for s, v in avail.items()}
 
     def _effective(self, fired: frozenset[int]) -> frozenset[int]:
@@ -352,7 +355,16 @@ class LevelPlanner:
                 if not (new_reach <= reach and new_cells <= gate_cells):
                     widening = [(i, action, where)]
                     break
-            chosen = widening or [(i, action, where) for i, action, where, _ in candidates]
+            if widening is None:  # every line that moves something new (one piece of a cut line)
+                widening, together = [], frozenset(fired)
+                for i, action, where, _ in candidates:
+                    more = together | {action.mech.line}
+                    if self._available(more) != self._available(together):
+                        widening.append((i, action, where))
+                        together = more
+                    else:
+                        used.add(i)
+            chosen = widening
             last = ()
             for i, action, where in chosen:
                 used.add(i)

@@ -116,6 +116,7 @@ class Machinery:
             if row is None or not row.player_can_trigger:
                 continue
             self.mechanisms[line.index] = self._resolve(line, row)
+        self._stack_relative_floors()
         self._boss_sectors()
         self.keys = tuple(KeyItem(KEY_THINGS[t.type], t.index, t.x, t.y) for t in doom_map.things
                           if t.type in KEY_THINGS and t.present_at(skill))
@@ -124,6 +125,54 @@ class Machinery:
         for mech in self.mechanisms.values():
             for sector in mech.heights:
                 self.movers.setdefault(sector, []).append(mech.line)
+
+    def _stack_relative_floors(self) -> None:
+        """A floor raised by a fixed amount (+24, +32, +512) moves from wherever it is when the
+        line fires, so several such lines on one sector (or one that can be fired again) add up:
+        two S1 "+32" switches take a floor 64 up. Each line's own `heights` stay one step from the
+        start; `stacks` keeps, per such sector, its triggers (lines cut into pieces count once)
+        for `stacked_heights`."""
+        raising: dict[int, list[Mechanism]] = {}
+        for mech in self.mechanisms.values():
+            row = mech.special
+            if row.action == sp.FLOOR and row.motion.startswith("+"):
+                for sector in mech.heights:
+                    raising.setdefault(sector, []).append(mech)
+        self.stacks: dict[int, list[tuple[frozenset[int], float, bool]]] = {}
+        for sector, mechs in raising.items():
+            triggers = self._pieces(mechs)
+            if len(triggers) < 2 and not any(m.special.repeatable for m in mechs):
+                continue
+            self.stacks[sector] = [(frozenset(m.line for m in group), float(group[0].special.motion[1:]),
+                                    group[0].special.repeatable) for group in triggers]
+
+    def stacked_heights(self, sector: int, fired: frozenset[int]) -> tuple[tuple[float, float], ...]:
+        """The heights a floor in `stacks` can reach once the lines `fired` have fired: every sum
+        of their steps (a repeatable trigger's any number of times), up to its ceiling."""
+        floor, ceiling = float(self.floors[sector]), float(self.ceilings[sector])
+        sums = {0.0}
+        for lines, step, repeatable in self.stacks.get(sector, ()):
+            if not lines & fired:
+                continue
+            times = int((ceiling - floor) // step) if repeatable else 1
+            sums = {total + k * step for total in sums for k in range(times + 1)
+                    if floor + total + k * step <= ceiling}
+        return tuple(sorted((floor + total, ceiling) for total in sums if total > 0))
+
+    def _pieces(self, mechs: list[Mechanism]) -> list[list[Mechanism]]:
+        """The lines grouped into triggers: lines with the same special that share a vertex are one
+        line cut into pieces (crossing or pressing it sets the move off once; the engine refuses a
+        second mover on a sector that is already moving)."""
+        groups: list[list[Mechanism]] = []
+        for mech in sorted(mechs, key=lambda m: m.line):
+            line = self.map.linedefs[mech.line]
+            ends = {line.v1, line.v2}
+            joined = [g for g in groups if g[0].special.number == mech.special.number
+                      and any(ends & {self.map.linedefs[m.line].v1, self.map.linedefs[m.line].v2}
+                              for m in g)]
+            merged = [mech] + [m for g in joined for m in g]
+            groups = [g for g in groups if not any(g is j for j in joined)] + [merged]
+        return groups
 
     def _boss_sectors(self) -> None:
         """Sectors tagged 666 or 667: the engine moves them when a map's bosses all die (a floor

@@ -116,7 +116,8 @@ class PlanProgress:
             return "taken" if step.key in keys_held else ""
         if step.kind not in ACTING_KINDS:
             return ""
-        if self._moved(step.sectors):
+        stacked = any(sector in self.machinery.stacks for sector in step.sectors)
+        if self._moved(step.sectors) and not stacked:  # a raise that adds up: another line may have moved it
             return "its sector moved"
         if step.kind in ("switch", "push") and pressed_line is not None and pressed_line == step.line:
             return "pressed"

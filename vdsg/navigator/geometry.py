@@ -25,8 +25,9 @@ def point_segment_distance(px: np.ndarray, py: np.ndarray, seg: np.ndarray) -> n
 
 
 def points_near_segments(xs: np.ndarray, ys: np.ndarray, origin: tuple[float, float], cell: float,
-                         segments: np.ndarray, radius: float):
-    """For every segment, the grid points (xs[i], ys[j]) strictly closer than `radius` to it.
+                         segments: np.ndarray, radius: float, inclusive: bool = False):
+    """For every segment, the grid points (xs[i], ys[j]) strictly closer than `radius` to it
+    (`inclusive`: at most `radius` from it).
 
     `xs`/`ys` are the regularly spaced centre coordinates of a grid (spacing `cell`, first centre
     at origin + cell/2). Yields (segment index, row indices, column indices). Each segment only
@@ -45,7 +46,8 @@ def points_near_segments(xs: np.ndarray, ys: np.ndarray, origin: tuple[float, fl
         if i0 >= i1 or j0 >= j1:
             continue
         gx, gy = np.meshgrid(xs[i0:i1], ys[j0:j1])
-        near = point_segment_distance(gx, gy, seg) < radius
+        distance = point_segment_distance(gx, gy, seg)
+        near = distance <= radius if inclusive else distance < radius
         rows, cols = np.nonzero(near)
         if rows.size:
             yield index, rows + j0, cols + i0
