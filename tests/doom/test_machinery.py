@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from vdsg.doom.levelplan import LevelPlanner
+from vdsg.doom.levelplan import LevelPlanner, precheck
 from tests.navigator.synthetic import Room, Special, build_map
 
 EXIT_SWITCH = 11
@@ -111,10 +111,14 @@ def test_a_strip_two_radii_wide_between_higher_floors_is_bridged():
     # A 32-unit strip 24 below the floor before it, 8 below the one after: the body's box always
     # overlaps one of the higher floors, so the engine steps 0 → 8 and never climbs out of the strip.
     rooms = [Room(0, 0, 264, 256), Room(264, 0, 296, 256, floor=-24), Room(296, 0, 552, 256, floor=8)]
-    plan = _plan(rooms, [Special(552, 112, 552, 144, EXIT_SWITCH, front=2)])
-    assert plan.reachable and [s.kind for s in plan.steps] == ["exit"]
+    doom_map = build_map(rooms, (Special(552, 112, 552, 144, EXIT_SWITCH, front=2),), start=(64, 64))
+    assert not LevelPlanner(doom_map).plan().reachable  # the strict grid drops into the strip
+    plan, planner = precheck(doom_map)
+    assert plan.reachable and plan.relaxed and [s.kind for s in plan.steps] == ["exit"]
+    assert planner.regions.doom_grid.touch_edge
     wider = [rooms[0], Room(264, 0, 328, 256, floor=-24), Room(328, 0, 584, 256, floor=8)]
-    assert not _plan(wider, [Special(584, 112, 584, 144, EXIT_SWITCH, front=2)]).reachable
+    too_wide = build_map(wider, (Special(584, 112, 584, 144, EXIT_SWITCH, front=2),), start=(64, 64))
+    assert not precheck(too_wide)[0].reachable
 
 
 def test_two_switches_raising_one_floor_by_a_fixed_amount_add_up():

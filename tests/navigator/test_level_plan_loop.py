@@ -132,3 +132,25 @@ def test_a_lift_gone_back_up_before_the_next_step_is_pressed_again():
     assert any("plan step 1 done" in n for n in notes)
     assert any("plan step 1 again" in n for n in notes)
     assert not source.progress.states[0].done
+
+
+def test_holding_for_a_lift_that_never_comes_ends_after_its_own_cycle():
+    nav = _navigator(*_lift_map())
+    nav.watch_decisions = 1000  # the watchdog alone would wait far longer
+    lift_line = next(s.step.line for s in nav.source.progress.states if s.step.kind == "switch")
+    cycle = nav.source.machinery.cycle_tics(lift_line)  # 96 down and up at 4 a tic, plus 105 waiting
+    assert cycle == 2 * 96 // 4 + 105
+    limit = -(-cycle // nav.source.tics_per_decision)
+    plans = [nav.plan(240, 128, 0.0) for _ in range(limit + 3)]
+    assert plans[0].wait  # the lift is up: the plan holds position for it
+    ended = [p for p in plans if any("held position" in n for n in p.notes)]
+    assert ended and ended[0].decision == limit + 1
+    assert f"(its cycle: {limit})" in ended[0].notes[0]
+    assert not ended[0].wait  # the next plan does something else
+    assert max(len(list(run)) for held, run in __import__("itertools").groupby(p.wait for p in plans) if held) <= limit
+
+
+def test_standing_on_a_lift_resting_at_its_top_is_no_ride():
+    nav = _navigator(*_lift_map())
+    plan = nav.plan(288, 128, 0.0)  # on the lift, up at the far room's height: the exit is routable
+    assert not (plan.wait and "riding the lift" in plan.reason)

@@ -31,6 +31,13 @@ class Ahead:
     door: Door | None = None
     lift: Lift | None = None
     rising: bool = False  # the door ahead is opening
+    beyond: int | None = None  # the path cell past the move that does not hold now (flat)
+
+    @property
+    def holds_for(self) -> int | None:
+        """The sector of the door or lift the pilot deals with (None: walking)."""
+        thing = self.lift or self.door
+        return None if thing is None else thing.sector
 
 
 def look_ahead(dg: DoomGrid, features: Features, edges: np.ndarray, path: list[int],
@@ -69,19 +76,23 @@ def _deal_with(dg: DoomGrid, features: Features, path: list[int], i: int,
     if not lifts:
         return None
     lift = lifts[0]
-    if lift.sector in set(dg.sectors_of(path[0]).tolist()):
-        return Ahead(pose, 0, "lift-ride", True, lift=lift)  # on it: it will carry the pilot
-    if lift.sector in set(dg.sectors_of(here).tolist()) and i > 0:
-        return Ahead(grid.centre(here), i, "lift-board", False, lift=lift)  # it is here: get on
     floor = dg.floors[lift.sector]
-    moving = lift.low + 1.0 < floor < lift.high - 1.0
+    moving = lift.low + 1.0 < floor < lift.high - 1.0 or floor != dg.previous_floors[lift.sector]
+    # A lift resting at the top of its travel stays there until it is called: standing on it is
+    # no ride (call it, or the wait bound gives the way up).
+    resting_up = not moving and floor >= lift.high - 1.0
+    on_lift = lift.sector in set(dg.sectors_of(path[0]).tolist())
+    if on_lift and not resting_up:
+        return Ahead(pose, 0, "lift-ride", True, lift=lift, beyond=there)  # on it: it will carry the pilot
+    if not on_lift and lift.sector in set(dg.sectors_of(here).tolist()) and i > 0:
+        return Ahead(grid.centre(here), i, "lift-board", False, lift=lift)  # it is here: get on
     # A switch is used from its front side only: call the lift from a switch facing the pilot.
     facing_us = [ln for ln in lift.switch_lines if on_front_side(dg.map.linedefs[ln], *pose)]
     if facing_us and not moving:
         aim = _nearest_point_on_lines(dg, facing_us, pose)
         if math.hypot(aim[0] - pose[0], aim[1] - pose[1]) <= dg.body.use_range * 3:
             return Ahead(aim, i, "lift-call", False, lift=lift)
-    return Ahead(grid.centre(here), i, "lift-wait", True, lift=lift)
+    return Ahead(grid.centre(here), i, "lift-wait", True, lift=lift, beyond=there)
 
 
 def _nearest_point_on_lines(dg: DoomGrid, lines, point: tuple[float, float]) -> tuple[float, float]:

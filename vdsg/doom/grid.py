@@ -5,12 +5,12 @@ The rules, in DOOM's terms (every threshold comes from a Body, see `doom_body`):
   the body's radius of a wall (exact point-to-segment distance, so a 48-unit passage stays open);
 - a solid thing (a column, a lamp, a barrel...) blocks the cells whose centre is closer than the sum
   of the two radii on both axes (the engine collides actors as boxes);
-- the body standing at a cell touches every sector within its radius, a line exactly a radius
-  away included; its floor there is the highest of their floors and its ceiling the lowest of
-  their ceilings (as the engine does with the player's box). The edge counts because the body
-  never rests exactly on a cell centre: a strip exactly two radii wide between two higher floors
-  (a stair of alternating heights) is bridged in the engine, the box always overlapping a higher
-  neighbour, and a cell centre in its middle must see those neighbours too;
+- the body standing at a cell touches every sector within its radius; its floor there is the
+  highest of their floors and its ceiling the lowest of their ceilings (as the engine does with
+  the player's box). With `touch_edge` (the level planner's second look) a line exactly a radius
+  away counts too: the body never rests exactly on a cell centre, and a strip exactly two radii
+  wide between two higher floors (a stair of alternating heights) is bridged in the engine, the
+  box always overlapping a higher neighbour;
 - a move may climb at most `climb` and needs `height` of headroom, so a high step is a one-way
   edge (dropping is always allowed) and a low gap is closed;
 - a door sector is planned as open (ceiling at its open height) and its cells are protected: a
@@ -72,8 +72,10 @@ def doom_body(units=None) -> Body:
 class DoomGrid:
     """A Grid built from a DoomMap plus the per-cell sector facts needed to re-derive it live."""
 
-    def __init__(self, doom_map: DoomMap, features: Features, body: Body, skill: int = 3):
+    def __init__(self, doom_map: DoomMap, features: Features, body: Body, skill: int = 3,
+                 touch_edge: bool = False):
         self.map = doom_map
+        self.touch_edge = touch_edge  # count the sectors exactly a radius away as touched
         self.skill = skill
         self.features = features
         self.body = body
@@ -150,8 +152,8 @@ class DoomGrid:
         return blocked
 
     def _build_incidence(self) -> None:
-        """(cell, sector) pairs: every sector within the body's radius (inclusive) of each free cell
-        centre."""
+        """(cell, sector) pairs: every sector within the body's radius of each free cell centre
+        (at most the radius away with `touch_edge`)."""
         grid = self.grid
         cells = [np.flatnonzero(grid.free)]
         sectors = [self.centre_sector.reshape(-1)[cells[0]]]
@@ -160,7 +162,7 @@ class DoomGrid:
         segs = np.array([(*ln.v1, *ln.v2) for ln in passable], dtype=float).reshape(-1, 4)
         for index, rows, cols in points_near_segments(grid.centres_x(), grid.centres_y(),
                                                       grid.origin, grid.cell, segs, self.body.radius,
-                                                      inclusive=True):
+                                                      inclusive=self.touch_edge):
             flat = rows * grid.nx + cols
             flat = flat[grid.free.reshape(-1)[flat]]
             for sector in (passable[index].front, passable[index].back):

@@ -69,7 +69,9 @@ def doom_lane(cfg, engine) -> Lane:
         nav = doom_navigator(engine.doom_map, engine.skill)  # the map the engine already read (a scenario's)
     elif cfg.navigate:
         nav = navigator_from_wad(str(engine.iwad), engine.map_name, [str(p) for p in engine.pwads], engine.skill)
+    if nav is not None:
         nav.watch_decisions = watch_decisions(engine.units, nav.source.slowest_cycle_tics())
+        nav.source.tics_per_decision = engine.units.tics_per_decision
     report = DoomSituation(engine.units, ground=GridGround(nav) if nav is not None else None)
     if nav is not None:
         report.set_reachability(lambda pickup_id: pickup_id not in nav.memory.given_up)

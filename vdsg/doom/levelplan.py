@@ -96,9 +96,9 @@ class _Action:
 class LevelPlanner:
     """Regions and machinery of one map, and the search over them."""
 
-    def __init__(self, doom_map: DoomMap, skill: int = 3, body=None):
+    def __init__(self, doom_map: DoomMap, skill: int = 3, body=None, touch_edge: bool = False):
         self.machinery = Machinery(doom_map, skill)
-        self.regions = Regions(self.machinery, skill, body)
+        self.regions = Regions(self.machinery, skill, body, touch_edge)
         self.map = doom_map
         start = doom_map.spawn_start()  # player 1, or a deathmatch-only map's first start
         self.start_point = (start.x, start.y)
@@ -480,18 +480,23 @@ def relaxed_body(body=None):
 
 
 def precheck(doom_map: DoomMap, skill: int = 3, body=None) -> tuple[Plan, LevelPlanner]:
-    """The plan on the grid at the body's full radius; when that finds no exit, on the relaxed grid
-    (then `plan.relaxed` is True). The planner that made the plan comes with it."""
+    """The plan on the grid at the body's full radius; when that finds no exit, on the relaxed grid,
+    then on the full and the relaxed grids whose cells also touch the sectors exactly a radius
+    away (a strip two radii wide between higher floors is bridged: see vdsg/doom/grid.py); a plan
+    found on any of those has `plan.relaxed` True. The planner that made the plan comes with it."""
     planner = LevelPlanner(doom_map, skill, body)
     plan = planner.plan()
     if plan.reachable:
         return plan, planner
-    wide = LevelPlanner(doom_map, skill, relaxed_body(body))
-    second = wide.plan()
-    if second.reachable:
-        second.relaxed = True
-        second.searched += plan.searched
-        return second, wide
+    searched = plan.searched
+    for wide_body, touch_edge in ((relaxed_body(body), False), (body, True), (relaxed_body(body), True)):
+        wide = LevelPlanner(doom_map, skill, wide_body, touch_edge)
+        second = wide.plan()
+        searched += second.searched
+        if second.reachable:
+            second.relaxed = True
+            second.searched = searched
+            return second, wide
     return plan, planner
 
 

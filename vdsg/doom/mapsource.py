@@ -8,11 +8,13 @@ from east, as ViZDoom reports them.
 
 from __future__ import annotations
 
+import math
 import pickle
 from collections import OrderedDict
 from typing import Iterable, Sequence
 
 from vdsg.doom.ahead import Ahead, look_ahead
+from vdsg.doom.adapter import UNITS
 from vdsg.doom.doors import Features, analyse, key_colour
 from vdsg.doom.grid import DoomGrid, doom_body
 from vdsg.doom.levelplan import precheck
@@ -46,6 +48,7 @@ class DoomMapSource:
     start_search_cells = START_SEARCH_CELLS
     route_cells = None  # the route's cost is its length: no cells to read
     arrive_in_line = True  # a pickup in a straight walkable line is stepped on, not routed to
+    tics_per_decision = UNITS.tics_per_decision  # the lane sets the running engine's own
 
     def __init__(self, doom_map: DoomMap, skill: int = 3, body: Body | None = None) -> None:
         self.map = doom_map
@@ -117,6 +120,18 @@ class DoomMapSource:
     def give_up_step(self, target: Target, why: str) -> None:
         if target.kind == "step":
             self.progress.skip(target.payload.index, why)
+
+    def wait_limit(self, ahead: Ahead) -> int | None:
+        """How many decisions holding position for the door or lift ahead may last: its
+        mechanism's own cycle (travel at the special's speed both ways plus its wait,
+        `Machinery.cycle_tics`, the slowest of the lines that move it), in decisions; a sector no
+        line moves with a cycle (a one-way move), one travel of the slowest cycle on the map."""
+        sector = ahead.holds_for
+        if sector is None:
+            return None
+        cycles = [self.machinery.cycle_tics(line) for line in self.machinery.movers.get(sector, ())]
+        tics = max((c for c in cycles if c is not None), default=0) or self.slowest_cycle_tics()
+        return max(1, math.ceil(tics / self.tics_per_decision))
 
     def slowest_cycle_tics(self) -> int:
         """The longest go-and-come-back of any door or lift on the map, in tics (0: none)."""

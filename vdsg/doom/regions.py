@@ -42,10 +42,10 @@ class Gate:
 
 
 class Regions:
-    def __init__(self, machinery: Machinery, skill: int = 3, body=None):
+    def __init__(self, machinery: Machinery, skill: int = 3, body=None, touch_edge: bool = False):
         self.machinery = machinery
         self.body = body or doom_body()
-        self.doom_grid = DoomGrid(machinery.map, Features(), self.body, skill)
+        self.doom_grid = DoomGrid(machinery.map, Features(), self.body, skill, touch_edge)
         grid = self.grid = self.doom_grid.grid
         size = grid.size
         self.free = grid.free.reshape(-1).copy()

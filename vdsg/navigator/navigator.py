@@ -109,7 +109,11 @@ class Navigator:
         self._last_path: list[int] = []
         self._last_start: int | None = None
         self._steps: list[Target] = []
+        self._last_ahead = None
         self._watch: tuple[Hashable, float, int] | None = None  # (target key, best distance, since)
+        self._holding: tuple[Hashable, int] | None = None  # (what the pilot holds for, since)
+        self._set_aside: dict[Hashable, int] = {}  # target key → the decision it may be chosen again
+        self.waits_given_up = 0
         self.watchdog_fired = 0
         if self.grid.learned.any():
             self.grid.learned[:] = False
@@ -209,7 +213,47 @@ class Navigator:
         notes += [g.reason for g in given_up]
         if choice is None:
             return self._nowhere(x, y, angle, notes, "nowhere left to go", given_up)
-        return self._plan_along(choice, start, x, y, angle, keys, notes, given_up)
+        plan = self._plan_along(choice, start, x, y, angle, keys, notes, given_up)
+        if self._waited_too_long(choice, notes):
+            start, choice = self._choose_from(starts, keys, wanted, given_up)
+            if choice is None:
+                return self._nowhere(x, y, angle, notes, "nowhere left to go", given_up)
+            plan = self._plan_along(choice, start, x, y, angle, keys, notes, given_up)
+        return plan
+
+    def _waited_too_long(self, choice: Choice, notes: list[str]) -> bool:
+        """The wait bound: True (after giving the target up and learning the way blocked, with a
+        note why) when the plan has held position for the same door or lift longer than the map
+        source says its mechanism's cycle can take (`wait_limit`, in decisions; a source without
+        one is bounded by the watchdog alone)."""
+        ahead = self._last_ahead
+        limit_of = getattr(self.source, "wait_limit", None)
+        if ahead is None or not ahead.wait or limit_of is None:
+            self._holding = None
+            return False
+        what = (ahead.mode, getattr(ahead, "holds_for", None))
+        if self._holding is None or self._holding[0] != what:
+            self._holding = (what, self.decision)
+            return False
+        limit = limit_of(ahead)
+        waited = self.decision - self._holding[1]
+        if limit is None or waited < limit:
+            return False
+        self._holding = None
+        self.waits_given_up += 1
+        why = (f"held position {waited} decisions {self.source.way(ahead)[1] if self.source.way(ahead) else ahead.mode}"
+               f" (its cycle: {limit})")
+        beyond = getattr(ahead, "beyond", None)
+        blocked = self.learn_blocked([self.grid.unflat(beyond)]) if beyond is not None else []
+        target = choice.target
+        if target.kind in ("step", "unvisited", "coverage"):
+            self._give_up(target, why, notes, "the way past it learned blocked" if blocked else "")
+        else:  # an exit, a key, a pickup: chosen again only after the watchdog's window
+            self._set_aside[target.key] = self.decision + self.watch_decisions
+            self.explorer.forget()
+            notes.append(f"{why}: {'the way past it learned blocked; ' if blocked else ''}"
+                         f"{target.label} set aside for {self.watch_decisions} decisions")
+        return True
 
     def _no_progress(self, choice: Choice, start: int, notes: list[str]) -> bool:
         """The watchdog: True (after giving the target up, with a note why) when the route to the
@@ -225,20 +269,27 @@ class Navigator:
         self._watch = None
         self.watchdog_fired += 1
         why = f"no progress toward {target.label} in {self.watch_decisions} decisions"
+        return self._give_up(target, why, notes)
+
+    def _give_up(self, target: Target, why: str, notes: list[str], done: str = "") -> bool:
+        """Give `target` up for now (a plan step skipped, an exploration target counted seen, else
+        the route's next cell learned blocked); the note says why. True when the choice must be
+        made again."""
         if target.kind == "step":
             self.source.give_up_step(target, why)
             self._steps = [t for t in self._steps if t.key != target.key]
-            notes.append(f"{why}: trying another step of the plan")
+            notes.append(f"{why}: {done + '; ' if done else ''}trying another step of the plan")
         elif target.kind in ("unvisited", "coverage"):
             self.coverage.visited.reshape(-1)[target.cells] = True  # counted seen: choose another
             self.explorer.forget()
-            notes.append(f"{why}: exploring elsewhere")
+            notes.append(f"{why}: {done + '; ' if done else ''}exploring elsewhere")
         else:
-            blocked = self.learn_blocked_ahead(1)
-            notes.append(f"{why}: the route's next cell learned blocked" if blocked else
+            blocked = [] if done else self.learn_blocked_ahead(1)
+            notes.append(f"{why}: {done}" if done else
+                         f"{why}: the route's next cell learned blocked" if blocked else
                          f"{why}: routing afresh")
             self.explorer.forget()
-            return bool(blocked)
+            return bool(blocked or done)
         return True
 
     def _choose_from(self, starts: list[int], keys: int, wanted, given_up: list[GiveUp]):
@@ -254,13 +305,16 @@ class Navigator:
 
     def _choose(self, start: int, keys: int, wanted) -> tuple[Choice | None, list[Target]]:
         source = self.source
-        pickups = [source.pickup_target(p) for p in self.memory.filter(wanted)]
-        exits = source.exit_targets
+        aside = {key for key, until in self._set_aside.items() if until > self.decision}
+        pickups = [t for t in (source.pickup_target(p) for p in self.memory.filter(wanted))
+                   if t.key not in aside]
+        exits = [t for t in source.exit_targets if t.key not in aside]
         needed = []
         if exits and not any(self.router.route(t, start, keys) for t in exits):
             available = {name: source.key_bits((name,)) for name in source.key_targets}
             for name in keys_the_exit_needs(self.router, start, keys, exits, available):
-                needed.append(source.key_targets[name])
+                if source.key_targets[name].key not in aside:
+                    needed.append(source.key_targets[name])
         return choose(self.router, start, keys, pickups, exits, needed,
                       lambda: self.explorer.choose(start, keys, self.decision), self._steps)
 
@@ -273,6 +327,7 @@ class Navigator:
         path = whole[:HORIZON_CELLS]
         self._last_path = path
         ahead = source.look_ahead(self.grid.passable_edges(keys), path, x, y, angle)
+        self._last_ahead = ahead
         if route.cost(start) == 0 or (source.arrive_in_line and ahead.mode == "walk"
                                        and ahead.index == len(path) - 1 and target.kind == "pickup"
                                        and route.cost(path[-1]) == 0):
