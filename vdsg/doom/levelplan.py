@@ -20,6 +20,7 @@ whose effect joins regions anywhere, up to `SEARCH_LIMIT` states.
 from __future__ import annotations
 
 import dataclasses
+import heapq
 import math
 from collections import deque
 from dataclasses import dataclass, field
@@ -348,7 +349,10 @@ class LevelPlanner:
                     continue
                 candidates.append((i, action, where, new_fired))
             if not candidates:
-                return Plan(False, False, missing=self._missing(reach, keys), searched=rounds)
+                missing = self._missing(reach, keys)
+                piece = self._missing_piece(frozenset(origins), frozenset(fired), reach, gate_cells, exit_lines)
+                return Plan(False, False, missing=f"{missing}; {piece}" if piece else missing,
+                            searched=rounds)
             widening = None
             for i, action, where, new_fired in candidates:
                 new_reach, new_cells, _ = self._reach_tree(frozenset(origins), new_fired)
@@ -429,6 +433,96 @@ class LevelPlanner:
             parts.append(f"no way into {place} (exit line {ex.line}) from the {len(reach)} regions "
                          f"reached{lacking}")
         return "; ".join(parts)
+
+    def _missing_piece(self, origins, fired, reach, gate_cells, exit_lines) -> str:
+        """The piece the plan lacks, in words. With every line's heights available (as if all had
+        fired, keys aside), either the exit is reachable, and then the lines that joins it needs
+        but that stand beyond what was reached are named; or it is not, and the first move on the
+        cheapest way there that the body cannot make at any height is named (a climb too high,
+        too little headroom), or the walls all round."""
+        moving = frozenset(line for line, mech in self.machinery.mechanisms.items() if mech.heights)
+        everything = fired | moving
+        exits = [a for a in self.actions if a.mech is not None and a.mech.line in exit_lines]
+
+        def exit_joined(lines) -> bool:
+            r, c, _ = self._reach_tree(origins, frozenset(lines))
+            return any(self._doable(a, r, c) is not None for a in exits)
+
+        if exit_joined(everything):
+            need = set(moving - fired)
+            for line in sorted(need):
+                if exit_joined((need - {line}) | fired):
+                    need.discard(line)
+            beyond = [a for a in self.actions if a.mech is not None and a.mech.line in need
+                      and self._doable(a, reach, gate_cells) is None]
+            if not beyond:
+                return ""
+            named = "; ".join(f"{_mechanism_words(a.mech, a.kind, 'line ' + str(a.mech.line))}"
+                              f"{' (' + a.key + ' key)' if a.key else ''}" for a in beyond[:4])
+            return (f"with every line set off the exit is joined; missing: a way to {named}, "
+                    "which stands beyond what it opens or beyond the regions reached")
+        return self._blocking_move(reach, exits)
+
+    def _blocking_move(self, reach, exits) -> str:
+        """The first move the body cannot make on the cheapest way from the reached regions to an
+        exit's cells over free cells (a move through a sector some line moves costs little, a
+        move that fails at the map's heights costs much), in words."""
+        regions, m = self.regions, self.machinery
+        goal = {int(c) for a in exits for c in a.cells}
+        edges = regions.grid.edges.reshape(8, -1)
+        moved = np.zeros(len(self.map.sectors), dtype=bool)
+        moved[list(m.moved_sectors())] = True
+        dist: dict[int, int] = {}
+        queue: list[tuple[int, int]] = []
+        for r in reach:
+            for c in regions.regions[r].cells:
+                dist[int(c)] = 0
+                queue.append((0, int(c)))
+        heapq.heapify(queue)
+        prev: dict[int, tuple[int, int]] = {}
+        end = None
+        while queue:
+            d, c = heapq.heappop(queue)
+            if d > dist.get(c, d):
+                continue
+            if c in goal:
+                end = c
+                break
+            for k in range(8):
+                if not regions._valid[k, c]:
+                    continue
+                n = int(regions._dest[k, c])
+                if not regions.free[n]:
+                    continue
+                if edges[k, c]:
+                    w = 1
+                elif moved[regions.doom_grid.sectors_of(c)].any() or moved[regions.doom_grid.sectors_of(n)].any():
+                    w = 20
+                else:
+                    w = 1000
+                if d + w < dist.get(n, 1 << 60):
+                    dist[n], prev[n] = d + w, (c, k)
+                    heapq.heappush(queue, (d + w, n))
+        if end is None:
+            return ("even with every line set off the exit's area is walled off from the regions "
+                    "reached: only a teleporter or a way the map does not show leads in")
+        steps, c = [], end
+        while c in prev:
+            p, k = prev[c]
+            steps.append((p, c, k))
+            c = p
+        dg = regions.doom_grid
+        for p, c, k in reversed(steps):
+            if edges[k, p] or moved[dg.sectors_of(p)].any() or moved[dg.sectors_of(c)].any():
+                continue
+            f0, f1 = float(m.floors[dg.sectors_of(p)].max()), float(m.floors[dg.sectors_of(c)].max())
+            c1 = float(m.ceilings[dg.sectors_of(c)].min())
+            x, y = regions.grid.centre(c)
+            what = (f"a climb of {f1 - f0:.0f} units" if f1 - f0 > regions.body.climb
+                    else f"{c1 - max(f0, f1):.0f} units of headroom")
+            return (f"even with every line set off the exit's area is not joined to the regions "
+                    f"reached: the way there needs {what} at ({x:.0f}, {y:.0f}), which no line changes")
+        return ""
 
     # ----- words -------------------------------------------------------------------------------
 

@@ -1,5 +1,9 @@
 """Exploring: the nearest unvisited cell by a forward wavefront, then coverage laps.
 
+Exploring has a purpose when the caller names places it wants to reach but cannot route to yet
+(the level plan's steps: a key, a switch): the nearest unvisited cell within TOWARD_CELLS of one
+of them is tried first, so the pilot uncovers the way there before sweeping elsewhere.
+
 The path found is kept as a fixed route while the pilot follows it, the cell stays unvisited and
 its patience lasts, so a far target costs one search, not one per decision. When no unvisited cell
 is reachable a new lap begins, unless the pilot's start cell reaches so little of the level that
@@ -16,6 +20,7 @@ from vdsg.navigator.route import Choice, Route, Router, Target
 
 EXPLORE_PATIENCE = 60  # decisions to reach an unvisited target before counting it as seen
 POCKET_CELLS = 64  # a start reaching fewer cells than this is a misplaced start, not a level
+TOWARD_CELLS = 12  # how near (cells, per axis) an unvisited cell must be to a wanted place
 
 
 class Explorer:
@@ -28,27 +33,49 @@ class Explorer:
     def forget(self) -> None:
         self._current = None
 
-    def choose(self, start: int, keys: int, decision: int) -> Choice | None:
+    def choose(self, start: int, keys: int, decision: int,
+               toward: tuple[tuple[tuple[float, float], str], ...] = ()) -> Choice | None:
+        """The exploration target: the kept one, else the nearest unvisited cell near a wanted
+        place of `toward` ((point, words), in order of want), else the nearest unvisited cell."""
         kept = self._keep(start, keys, decision)
         if kept is not None:
             return kept
         open_cells = self.grid.open_cells(keys)
+        for point, words in toward:
+            near = self._near(point)
+            if near is None:
+                continue
+            found = self.router.nearest(start, self.coverage.unvisited(open_cells) & near, keys)
+            if found is not None:
+                return self._take(found, start, keys, decision, f"the unvisited area toward {words}")
         for attempt in range(2):
             found = self.router.nearest(start, self.coverage.unvisited(open_cells), keys)
             if found is not None:
-                cell, _cost, field = found
-                kind = "unvisited" if self.coverage.lap == 1 else "coverage"
-                target = Target(kind, ("lap", self.coverage.lap), np.array([cell]),
-                                "the nearest unvisited area", self.grid.centre(cell))
-                route = self.router.fixed_route(target, start, field, keys)
-                self._current = (route, decision)
-                return Choice(target, route)
+                return self._take(found, start, keys, decision, "the nearest unvisited area")
             if attempt == 0 and self.router.last_reached >= POCKET_CELLS:
                 here = self.grid.unflat(start)
                 self.coverage.new_lap(here.ix, here.iy)
             else:
                 return None
         return None
+
+    def _take(self, found, start: int, keys: int, decision: int, words: str) -> Choice:
+        cell, _cost, field = found
+        kind = "unvisited" if self.coverage.lap == 1 else "coverage"
+        target = Target(kind, ("lap", self.coverage.lap), np.array([cell]), words, self.grid.centre(cell))
+        route = self.router.fixed_route(target, start, field, keys)
+        self._current = (route, decision)
+        return Choice(target, route)
+
+    def _near(self, point: tuple[float, float]) -> np.ndarray | None:
+        """Flat bool: the cells within TOWARD_CELLS (per axis) of a point; None off the grid."""
+        cell = self.grid.cell_of(*point)
+        if cell is None:
+            return None
+        near = np.zeros((self.grid.ny, self.grid.nx), dtype=bool)
+        near[max(cell.iy - TOWARD_CELLS, 0):cell.iy + TOWARD_CELLS + 1,
+             max(cell.ix - TOWARD_CELLS, 0):cell.ix + TOWARD_CELLS + 1] = True
+        return near.reshape(-1)
 
     def _keep(self, start: int, keys: int, decision: int) -> Choice | None:
         if self._current is None:

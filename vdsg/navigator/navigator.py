@@ -315,8 +315,10 @@ class Navigator:
             for name in keys_the_exit_needs(self.router, start, keys, exits, available):
                 if source.key_targets[name].key not in aside:
                     needed.append(source.key_targets[name])
+        # Exploring goes first toward the plan's steps that cannot be routed to yet.
+        toward = tuple((tuple(t.point), t.label) for t in self._steps)
         return choose(self.router, start, keys, pickups, exits, needed,
-                      lambda: self.explorer.choose(start, keys, self.decision), self._steps)
+                      lambda: self.explorer.choose(start, keys, self.decision, toward), self._steps)
 
     def _plan_along(self, choice: Choice, start: int, x, y, angle, keys, notes, given_up) -> Plan:
         source = self.source

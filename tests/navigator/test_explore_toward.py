@@ -1,0 +1,29 @@
+"""Exploring with a purpose: the unvisited area near a place the plan wants comes first."""
+
+from __future__ import annotations
+
+from vdsg.doom.mapsource import DoomMapSource
+from vdsg.navigator.explore import TOWARD_CELLS
+from vdsg.navigator.navigator import Navigator
+from tests.navigator.synthetic import Room, build_map
+
+
+def _explorer_in_a_long_hall():
+    nav = Navigator(DoomMapSource(build_map([Room(0, 0, 2048, 256)], start=(64, 128))))
+    start = nav.grid.flat(nav.grid.cell_of(64, 128))
+    nav.coverage.visit(*nav.grid.cell_of(64, 128))
+    return nav, start
+
+
+def test_the_nearest_unvisited_cell_without_a_wanted_place():
+    nav, start = _explorer_in_a_long_hall()
+    choice = nav.explorer.choose(start, 0, 1)
+    assert choice.target.label == "the nearest unvisited area"
+    assert choice.target.point[0] < 300
+
+
+def test_the_unvisited_cells_near_a_wanted_place_come_first():
+    nav, start = _explorer_in_a_long_hall()
+    choice = nav.explorer.choose(start, 0, 1, (((1900.0, 128.0), "the blue key"),))
+    assert choice.target.label == "the unvisited area toward the blue key"
+    assert abs(choice.target.point[0] - 1900.0) <= (TOWARD_CELLS + 1) * nav.grid.cell
