@@ -147,6 +147,7 @@ def test_holding_for_a_lift_that_never_comes_ends_after_its_own_cycle():
     assert ended and ended[0].decision == limit + 1
     assert f"(its cycle: {limit})" in ended[0].notes[0]
     assert not ended[0].wait  # the next plan does something else
+    assert "the way past it learned blocked" in ended[0].notes[0] and nav.grid.learned.any()
     assert max(len(list(run)) for held, run in __import__("itertools").groupby(p.wait for p in plans) if held) <= limit
 
 

@@ -166,14 +166,15 @@ class Grid:
         self.touch(loosened)
         return True
 
-    def learn_blocked(self, cells: Iterable[Cell]) -> list[Cell]:
-        """Block open cells as evidence; protected (door/lift) cells are refused, and cells that are
-        not free need no evidence. Returns the cells newly blocked."""
+    def learn_blocked(self, cells: Iterable[Cell], protected_too: bool = False) -> list[Cell]:
+        """Block open cells as evidence; protected (door/lift) cells are refused unless
+        `protected_too` (a door or lift waited for a whole cycle in vain), and cells that are not
+        free need no evidence. Returns the cells newly blocked."""
         new = []
         for cell in cells:
             if not self.inside(cell.ix, cell.iy) or not self.free[cell.iy, cell.ix]:
                 continue
-            if self.protected[cell.iy, cell.ix] or self.learned[cell.iy, cell.ix]:
+            if (self.protected[cell.iy, cell.ix] and not protected_too) or self.learned[cell.iy, cell.ix]:
                 continue
             self.learned[cell.iy, cell.ix] = True
             new.append(Cell(cell.ix, cell.iy))

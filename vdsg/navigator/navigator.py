@@ -143,10 +143,10 @@ class Navigator:
             self.keys_held_set.add(name)
             self._new_keys.append(name)
 
-    def learn_blocked(self, cells_or_points: Iterable) -> list[Cell]:
+    def learn_blocked(self, cells_or_points: Iterable, protected_too: bool = False) -> list[Cell]:
         """Block cells (Cell values, or (x, y) points) the pilot could not get into.
 
-        Door and lift cells are never blocked, nor the cell planned from; the cells returned are
+        Door and lift cells are not blocked (unless `protected_too`), nor the cell planned from; the cells returned are
         the ones newly blocked. Cached routes are repaired, not searched again.
         """
         cells = []
@@ -157,7 +157,7 @@ class Navigator:
         if self._last_start is not None:
             own = self.grid.unflat(self._last_start)
             cells = [c for c in cells if c != own]
-        new = self.grid.learn_blocked(cells)
+        new = self.grid.learn_blocked(cells, protected_too)
         if new:
             self.explorer.forget()
         return new
@@ -244,7 +244,9 @@ class Navigator:
         why = (f"held position {waited} decisions {self.source.way(ahead)[1] if self.source.way(ahead) else ahead.mode}"
                f" (its cycle: {limit})")
         beyond = getattr(ahead, "beyond", None)
-        blocked = self.learn_blocked([self.grid.unflat(beyond)]) if beyond is not None else []
+        # The cell past the move that did not come true is blocked even on a door or a lift: it
+        # was waited for a whole cycle (forgotten, as every learned block, when nothing is left).
+        blocked = self.learn_blocked([self.grid.unflat(beyond)], protected_too=True) if beyond is not None else []
         target = choice.target
         if target.kind in ("step", "unvisited", "coverage"):
             self._give_up(target, why, notes, "the way past it learned blocked" if blocked else "")
