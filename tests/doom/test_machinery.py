@@ -130,3 +130,11 @@ def test_two_switches_raising_one_floor_by_a_fixed_amount_add_up():
     two = one + [Special(0, 16, 0, 64, 14, tag=5, front=0)]
     plan = _plan(rooms, two)
     assert [s.kind for s in plan.steps] == ["switch", "switch", "exit"]
+
+
+def test_a_map_with_no_exit_line_ends_when_its_bosses_die():
+    rooms = [Room(0, 0, 512, 512)]
+    assert "no exit line" in _plan(rooms, []).missing
+    plan = _plan(rooms, [], things=((16, 400, 400),))  # a Cyberdemon
+    assert plan.reachable and [s.kind for s in plan.steps] == ["kill"]
+    assert "kill the Cyberdemon" in plan.sentence()

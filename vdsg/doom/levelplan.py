@@ -267,7 +267,15 @@ class LevelPlanner:
         normal = {m.line for m in self.machinery.exits if not m.secret_exit}
         secret = {m.line for m in self.machinery.exits if m.secret_exit}
         if not normal and not secret:
-            return Plan(False, False, missing="the map has no exit line")
+            bosses = sorted({sp.LEVEL_ENDING_BOSSES[t.type] for t in self.map.things
+                             if t.type in sp.LEVEL_ENDING_BOSSES and t.present_at(self.machinery.skill)})
+            if not bosses:
+                return Plan(False, False, missing="the map has no exit line")
+            # A map with no exit line ends when its bosses die (met wherever they roam).
+            region = next(iter(sorted(start)))
+            words = f"kill the {' and the '.join(bosses)} (the map has no exit line: their death ends it)"
+            return Plan(True, False, [Step("kill", None, None, None, (), (self.start_point,), None,
+                                           self.start_point, region, words)])
         result = self._closure(start, normal or secret)
         if result.reachable:
             result.secret = not normal

@@ -312,6 +312,9 @@ SPECIALS: dict[int, Special] = {row.number: row for row in
 # Key things by editor number: the card and the skull of a colour open the same locks.
 KEY_THINGS = {5: "blue", 40: "blue", 6: "yellow", 39: "yellow", 13: "red", 38: "red"}
 TELEPORT_DESTINATION = 14
+# The bosses whose death ends a map that has no exit line (Doom's E2M8 and E3M8: the engine's
+# boss-death rule, in ViZDoom the map's MAPINFO special), by editor number.
+LEVEL_ENDING_BOSSES = {16: "Cyberdemon", 7: "Spider Mastermind"}
 
 
 def special(number: int) -> Special | None:
