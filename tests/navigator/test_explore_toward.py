@@ -27,3 +27,21 @@ def test_the_unvisited_cells_near_a_wanted_place_come_first():
     choice = nav.explorer.choose(start, 0, 1, (((1900.0, 128.0), "the blue key"),))
     assert choice.target.label == "the unvisited area toward the blue key"
     assert abs(choice.target.point[0] - 1900.0) <= (TOWARD_CELLS + 1) * nav.grid.cell
+
+
+def test_a_wait_that_overran_on_the_way_toward_a_place_stops_exploring_toward_it():
+    from types import SimpleNamespace
+
+    nav, start = _explorer_in_a_long_hall()
+    nav.source.wait_limit = lambda ahead: 3  # every hold may last three decisions
+    key = ("step", 0, 0)
+    nav._toward = [(key, "the blue key")]
+    choice = nav.explorer.choose(start, 0, 1, (((1900.0, 128.0), "the blue key"),))
+    held = SimpleNamespace(wait=True, mode="lift-ride", holds_for=7, beyond=None)
+    notes: list[str] = []
+    fired = []
+    for decision in range(1, 6):
+        nav.decision, nav._last_ahead = decision, held
+        fired.append(nav._waited_too_long(choice, notes))
+    assert fired.index(True) == 3 and any("held position 3 decisions" in n for n in notes)
+    assert nav._set_aside[("toward", key)] > nav.decision  # not explored toward for a while

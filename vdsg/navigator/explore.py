@@ -21,6 +21,7 @@ from vdsg.navigator.route import Choice, Route, Router, Target
 EXPLORE_PATIENCE = 60  # decisions to reach an unvisited target before counting it as seen
 POCKET_CELLS = 64  # a start reaching fewer cells than this is a misplaced start, not a level
 TOWARD_CELLS = 12  # how near (cells, per axis) an unvisited cell must be to a wanted place
+TOWARD_WORDS = "the unvisited area toward "
 
 
 class Explorer:
@@ -47,7 +48,7 @@ class Explorer:
                 continue
             found = self.router.nearest(start, self.coverage.unvisited(open_cells) & near, keys)
             if found is not None:
-                return self._take(found, start, keys, decision, f"the unvisited area toward {words}")
+                return self._take(found, start, keys, decision, f"{TOWARD_WORDS}{words}")
         for attempt in range(2):
             found = self.router.nearest(start, self.coverage.unvisited(open_cells), keys)
             if found is not None:

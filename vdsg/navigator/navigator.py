@@ -15,7 +15,7 @@ from typing import Any, Hashable, Iterable, Sequence
 import numpy as np
 
 from vdsg.navigator.coverage import Coverage
-from vdsg.navigator.explore import Explorer
+from vdsg.navigator.explore import TOWARD_WORDS, Explorer
 from vdsg.navigator.geometry import angle_difference_deg
 from vdsg.navigator.grid import STRAIGHT_COST, Cell
 from vdsg.navigator.mapsource import MapSource
@@ -110,6 +110,7 @@ class Navigator:
         self._last_start: int | None = None
         self._steps: list[Target] = []
         self._last_ahead = None
+        self._toward: list[tuple[Hashable, str]] = []  # the plan steps exploration heads toward
         self._watch: tuple[Hashable, float, int] | None = None  # (target key, best distance, since)
         self._holding: tuple[Hashable, int] | None = None  # (what the pilot holds for, since)
         self._set_aside: dict[Hashable, int] = {}  # target key → the decision it may be chosen again
@@ -248,6 +249,10 @@ class Navigator:
         # was waited for a whole cycle (forgotten, as every learned block, when nothing is left).
         blocked = self.learn_blocked([self.grid.unflat(beyond)], protected_too=True) if beyond is not None else []
         target = choice.target
+        if target.kind in ("unvisited", "coverage"):  # no more exploring toward that place for now
+            for key, label in self._toward:
+                if target.label == f"{TOWARD_WORDS}{label}":
+                    self._set_aside[("toward", key)] = self.decision + self.watch_decisions
         if target.kind in ("step", "unvisited", "coverage"):
             self._give_up(target, why, notes, "the way past it learned blocked" if blocked else "")
         else:  # an exit, a key, a pickup: chosen again only after the watchdog's window
@@ -318,7 +323,8 @@ class Navigator:
                 if source.key_targets[name].key not in aside:
                     needed.append(source.key_targets[name])
         # Exploring goes first toward the plan's steps that cannot be routed to yet.
-        toward = tuple((tuple(t.point), t.label) for t in self._steps)
+        self._toward = [(t.key, t.label) for t in self._steps if ("toward", t.key) not in aside]
+        toward = tuple((tuple(t.point), t.label) for t in self._steps if ("toward", t.key) not in aside)
         return choose(self.router, start, keys, pickups, exits, needed,
                       lambda: self.explorer.choose(start, keys, self.decision, toward), self._steps)
 
