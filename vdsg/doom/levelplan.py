@@ -22,6 +22,7 @@ from __future__ import annotations
 import dataclasses
 import heapq
 import math
+import re
 from collections import deque
 from dataclasses import dataclass, field
 
@@ -358,7 +359,8 @@ class LevelPlanner:
                 candidates.append((i, action, where, new_fired))
             if not candidates:
                 missing = self._missing(reach, keys)
-                piece = self._missing_piece(frozenset(origins), frozenset(fired), reach, gate_cells, exit_lines)
+                piece = self._missing_piece(frozenset(origins), frozenset(fired), reach, gate_cells,
+                                            exit_lines, keys)
                 return Plan(False, False, missing=f"{missing}; {piece}" if piece else missing,
                             searched=rounds)
             widening = None
@@ -428,7 +430,7 @@ class LevelPlanner:
 
     def _missing(self, reach, keys) -> str:
         """Why the exit stays out of reach once nothing more helps."""
-        parts = []
+        parts: list[str] = []
         for ex in self.machinery.exits:
             action = next(a for a in self.actions if a.mech is ex)
             if not action.cells:
@@ -440,9 +442,10 @@ class LevelPlanner:
             lacking = f"; keys never reached: {', '.join(locked)}" if locked else ""
             parts.append(f"no way into {place} (exit line {ex.line}) from the {len(reach)} regions "
                          f"reached{lacking}")
-        return "; ".join(parts)
+        return "; ".join(dict.fromkeys(re.sub(r" \(exit line \d+\)", " (an exit line)", p)
+                                       if len(parts) > 3 else p for p in parts))
 
-    def _missing_piece(self, origins, fired, reach, gate_cells, exit_lines) -> str:
+    def _missing_piece(self, origins, fired, reach, gate_cells, exit_lines, keys=frozenset()) -> str:
         """The piece the plan lacks, in words. With every line's heights available (as if all had
         fired, keys aside), either the exit is reachable, and then the lines that joins it needs
         but that stand beyond what was reached are named; or it is not, and the first move on the
@@ -462,13 +465,14 @@ class LevelPlanner:
                 if exit_joined((need - {line}) | fired):
                     need.discard(line)
             beyond = [a for a in self.actions if a.mech is not None and a.mech.line in need
-                      and self._doable(a, reach, gate_cells) is None]
+                      and (self._doable(a, reach, gate_cells) is None or (a.key and a.key not in keys))]
             if not beyond:
                 return ""
             named = "; ".join(f"{_mechanism_words(a.mech, a.kind, 'line ' + str(a.mech.line))}"
                               f"{' (' + a.key + ' key)' if a.key else ''}" for a in beyond[:4])
             return (f"with every line set off the exit is joined; missing: a way to {named}, "
-                    "which stands beyond what it opens or beyond the regions reached")
+                    "which stands beyond what it opens or beyond the regions reached, or whose key "
+                    "was never reached")
         return self._blocking_move(reach, exits)
 
     def _blocking_move(self, reach, exits) -> str:
