@@ -155,3 +155,18 @@ def test_standing_on_a_lift_resting_at_its_top_is_no_ride():
     nav = _navigator(*_lift_map())
     plan = nav.plan(288, 128, 0.0)  # on the lift, up at the far room's height: the exit is routable
     assert not (plan.wait and "riding the lift" in plan.reason)
+
+
+def test_a_second_wait_for_a_lift_that_just_overran_ends_at_once():
+    nav = _navigator(*_lift_map())
+    nav.watch_decisions = 1000
+    limit = -(-nav.source.machinery.cycle_tics(
+        next(s.step.line for s in nav.source.progress.states if s.step.kind == "switch")) // 4)
+    plans = [nav.plan(240, 128, 0.0) for _ in range(limit + 1)]
+    assert any("held position" in n for n in plans[-1].notes)
+    assert not plans[-1].wait and plans[-1].target_kind == "step"  # off to the lift's switch
+    nav.grid.learned[:] = False  # the way over the lift open again and the exit chosen again
+    nav.grid.touch()
+    nav._set_aside.clear()
+    again = [nav.plan(240, 128, 0.0) for _ in range(3)]
+    assert any("again" in n and "after it last overran" in n for p in again for n in p.notes)

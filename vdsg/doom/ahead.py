@@ -32,6 +32,7 @@ class Ahead:
     lift: Lift | None = None
     rising: bool = False  # the door ahead is opening
     beyond: int | None = None  # the path cell past the move that does not hold now (flat)
+    mechanism_cells: tuple[int, ...] = ()  # a lift waited for from off it: the cells touching it
 
     @property
     def holds_for(self) -> int | None:
@@ -92,7 +93,8 @@ def _deal_with(dg: DoomGrid, features: Features, path: list[int], i: int,
         aim = _nearest_point_on_lines(dg, facing_us, pose)
         if math.hypot(aim[0] - pose[0], aim[1] - pose[1]) <= dg.body.use_range * 3:
             return Ahead(aim, i, "lift-call", False, lift=lift)
-    return Ahead(grid.centre(here), i, "lift-wait", True, lift=lift, beyond=there)
+    touching = tuple(int(c) for c in dg.inc_cell[dg.inc_sector == lift.sector])
+    return Ahead(grid.centre(here), i, "lift-wait", True, lift=lift, beyond=there, mechanism_cells=touching)
 
 
 def _nearest_point_on_lines(dg: DoomGrid, lines, point: tuple[float, float]) -> tuple[float, float]:

@@ -114,6 +114,7 @@ class Navigator:
         self._watch: tuple[Hashable, float, int] | None = None  # (target key, best distance, since)
         self._holding: tuple[Hashable, int] | None = None  # (what the pilot holds for, since)
         self._set_aside: dict[Hashable, int] = {}  # target key → the decision it may be chosen again
+        self._overran: dict[Hashable, int] = {}  # door or lift → the decision its wait last overran
         self.waits_given_up = 0
         self.watchdog_fired = 0
         if self.grid.learned.any():
@@ -232,22 +233,30 @@ class Navigator:
         if ahead is None or not ahead.wait or limit_of is None:
             self._holding = None
             return False
-        what = (ahead.mode, getattr(ahead, "holds_for", None))
-        if self._holding is None or self._holding[0] != what:
+        holds_for = getattr(ahead, "holds_for", None)
+        what = (ahead.mode, holds_for)
+        again = self.decision - self._overran.get(holds_for, -self.watch_decisions) < self.watch_decisions
+        if (self._holding is None or self._holding[0] != what) and not again:
             self._holding = (what, self.decision)
             return False
         limit = limit_of(ahead)
-        waited = self.decision - self._holding[1]
-        if limit is None or waited < limit:
+        waited = 0 if self._holding is None or self._holding[0] != what else self.decision - self._holding[1]
+        if limit is None or (waited < limit and not again):
             return False
+        # The same door or lift overran within the watchdog's window: no second full wait.
         self._holding = None
+        self._overran_before = self._overran.get(holds_for, self.decision)
+        self._overran[holds_for] = self.decision
         self.waits_given_up += 1
-        why = (f"held position {waited} decisions {self.source.way(ahead)[1] if self.source.way(ahead) else ahead.mode}"
-               f" (its cycle: {limit})")
+        doing = self.source.way(ahead)[1] if self.source.way(ahead) else ahead.mode
+        why = (f"held position {waited} decisions {doing} (its cycle: {limit})" if waited >= limit else
+               f"{doing} again, {self.decision - self._overran_before} decisions after it last overran")
         beyond = getattr(ahead, "beyond", None)
         # The cell past the move that did not come true is blocked even on a door or a lift: it
         # was waited for a whole cycle (forgotten, as every learned block, when nothing is left).
-        blocked = self.learn_blocked([self.grid.unflat(beyond)], protected_too=True) if beyond is not None else []
+        cells = [beyond] if beyond is not None else []
+        cells += list(getattr(ahead, "mechanism_cells", ()))  # a lift that never came: routes avoid it
+        blocked = self.learn_blocked([self.grid.unflat(c) for c in cells], protected_too=True)
         target = choice.target
         if target.kind in ("unvisited", "coverage"):  # no more exploring toward that place for now
             for key, label in self._toward:
