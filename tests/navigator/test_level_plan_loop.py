@@ -132,3 +132,41 @@ def test_a_lift_gone_back_up_before_the_next_step_is_pressed_again():
     assert any("plan step 1 done" in n for n in notes)
     assert any("plan step 1 again" in n for n in notes)
     assert not source.progress.states[0].done
+
+
+def test_holding_for_a_lift_that_never_comes_ends_after_its_own_cycle():
+    nav = _navigator(*_lift_map())
+    nav.watch_decisions = 1000  # the watchdog alone would wait far longer
+    lift_line = next(s.step.line for s in nav.source.progress.states if s.step.kind == "switch")
+    cycle = nav.source.machinery.cycle_tics(lift_line)  # 96 down and up at 4 a tic, plus 105 waiting
+    assert cycle == 2 * 96 // 4 + 105
+    limit = -(-cycle // nav.source.tics_per_decision)
+    plans = [nav.plan(240, 128, 0.0) for _ in range(limit + 3)]
+    assert plans[0].wait  # the lift is up: the plan holds position for it
+    ended = [p for p in plans if any("held position" in n for n in p.notes)]
+    assert ended and ended[0].decision == limit + 1
+    assert f"(its cycle: {limit})" in ended[0].notes[0]
+    assert not ended[0].wait  # the next plan does something else
+    assert "the way past it learned blocked" in ended[0].notes[0] and nav.grid.learned.any()
+    assert max(len(list(run)) for held, run in __import__("itertools").groupby(p.wait for p in plans) if held) <= limit
+
+
+def test_standing_on_a_lift_resting_at_its_top_is_no_ride():
+    nav = _navigator(*_lift_map())
+    plan = nav.plan(288, 128, 0.0)  # on the lift, up at the far room's height: the exit is routable
+    assert not (plan.wait and "riding the lift" in plan.reason)
+
+
+def test_a_second_wait_for_a_lift_that_just_overran_ends_at_once():
+    nav = _navigator(*_lift_map())
+    nav.watch_decisions = 1000
+    limit = -(-nav.source.machinery.cycle_tics(
+        next(s.step.line for s in nav.source.progress.states if s.step.kind == "switch")) // 4)
+    plans = [nav.plan(240, 128, 0.0) for _ in range(limit + 1)]
+    assert any("held position" in n for n in plans[-1].notes)
+    assert not plans[-1].wait and plans[-1].target_kind == "step"  # off to the lift's switch
+    nav.grid.learned[:] = False  # the way over the lift open again and the exit chosen again
+    nav.grid.touch()
+    nav._set_aside.clear()
+    again = [nav.plan(240, 128, 0.0) for _ in range(3)]
+    assert any("again" in n and "after it last overran" in n for p in again for n in p.notes)

@@ -20,7 +20,9 @@ whose effect joins regions anywhere, up to `SEARCH_LIMIT` states.
 from __future__ import annotations
 
 import dataclasses
+import heapq
 import math
+import re
 from collections import deque
 from dataclasses import dataclass, field
 
@@ -96,9 +98,9 @@ class _Action:
 class LevelPlanner:
     """Regions and machinery of one map, and the search over them."""
 
-    def __init__(self, doom_map: DoomMap, skill: int = 3, body=None):
+    def __init__(self, doom_map: DoomMap, skill: int = 3, body=None, touch_edge: bool = False):
         self.machinery = Machinery(doom_map, skill)
-        self.regions = Regions(self.machinery, skill, body)
+        self.regions = Regions(self.machinery, skill, body, touch_edge)
         self.map = doom_map
         start = doom_map.spawn_start()  # player 1, or a deathmatch-only map's first start
         self.start_point = (start.x, start.y)
@@ -201,6 +203,9 @@ class LevelPlanner:
         for line in fired:
             for sector, states in self.machinery.mechanisms[line].heights.items():
                 avail.setdefault(sector, set()).update(states)
+        for sector in self.machinery.stacks:  # fixed-amount raises add up
+            if sector in avail:
+                avail[sector].update(self.machinery.stacked_heights(sector, fired))
         return {s: tuple(sorted(v)) for s, v in avail.items()}
 
     def _effective(self, fired: frozenset[int]) -> frozenset[int]:
@@ -263,7 +268,15 @@ class LevelPlanner:
         normal = {m.line for m in self.machinery.exits if not m.secret_exit}
         secret = {m.line for m in self.machinery.exits if m.secret_exit}
         if not normal and not secret:
-            return Plan(False, False, missing="the map has no exit line")
+            bosses = sorted({sp.LEVEL_ENDING_BOSSES[t.type] for t in self.map.things
+                             if t.type in sp.LEVEL_ENDING_BOSSES and t.present_at(self.machinery.skill)})
+            if not bosses:
+                return Plan(False, False, missing="the map has no exit line")
+            # A map with no exit line ends when its bosses die (met wherever they roam).
+            region = next(iter(sorted(start)))
+            words = f"kill the {' and the '.join(bosses)} (the map has no exit line: their death ends it)"
+            return Plan(True, False, [Step("kill", None, None, None, (), (self.start_point,), None,
+                                           self.start_point, region, words)])
         result = self._closure(start, normal or secret)
         if result.reachable:
             result.secret = not normal
@@ -345,14 +358,27 @@ class LevelPlanner:
                     continue
                 candidates.append((i, action, where, new_fired))
             if not candidates:
-                return Plan(False, False, missing=self._missing(reach, keys), searched=rounds)
+                missing = self._missing(reach, keys)
+                piece = self._missing_piece(frozenset(origins), frozenset(fired), reach, gate_cells,
+                                            exit_lines, keys)
+                return Plan(False, False, missing=f"{missing}; {piece}" if piece else missing,
+                            searched=rounds)
             widening = None
             for i, action, where, new_fired in candidates:
                 new_reach, new_cells, _ = self._reach_tree(frozenset(origins), new_fired)
                 if not (new_reach <= reach and new_cells <= gate_cells):
                     widening = [(i, action, where)]
                     break
-            chosen = widening or [(i, action, where) for i, action, where, _ in candidates]
+            if widening is None:  # every line that moves something new (one piece of a cut line)
+                widening, together = [], frozenset(fired)
+                for i, action, where, _ in candidates:
+                    more = together | {action.mech.line}
+                    if self._available(more) != self._available(together):
+                        widening.append((i, action, where))
+                        together = more
+                    else:
+                        used.add(i)
+            chosen = widening
             last = ()
             for i, action, where in chosen:
                 used.add(i)
@@ -404,7 +430,7 @@ class LevelPlanner:
 
     def _missing(self, reach, keys) -> str:
         """Why the exit stays out of reach once nothing more helps."""
-        parts = []
+        parts: list[str] = []
         for ex in self.machinery.exits:
             action = next(a for a in self.actions if a.mech is ex)
             if not action.cells:
@@ -416,7 +442,99 @@ class LevelPlanner:
             lacking = f"; keys never reached: {', '.join(locked)}" if locked else ""
             parts.append(f"no way into {place} (exit line {ex.line}) from the {len(reach)} regions "
                          f"reached{lacking}")
-        return "; ".join(parts)
+        return "; ".join(dict.fromkeys(re.sub(r" \(exit line \d+\)", " (an exit line)", p)
+                                       if len(parts) > 3 else p for p in parts))
+
+    def _missing_piece(self, origins, fired, reach, gate_cells, exit_lines, keys=frozenset()) -> str:
+        """The piece the plan lacks, in words. With every line's heights available (as if all had
+        fired, keys aside), either the exit is reachable, and then the lines that joins it needs
+        but that stand beyond what was reached are named; or it is not, and the first move on the
+        cheapest way there that the body cannot make at any height is named (a climb too high,
+        too little headroom), or the walls all round."""
+        moving = frozenset(line for line, mech in self.machinery.mechanisms.items() if mech.heights)
+        everything = fired | moving
+        exits = [a for a in self.actions if a.mech is not None and a.mech.line in exit_lines]
+
+        def exit_joined(lines) -> bool:
+            r, c, _ = self._reach_tree(origins, frozenset(lines))
+            return any(self._doable(a, r, c) is not None for a in exits)
+
+        if exit_joined(everything):
+            need = set(moving - fired)
+            for line in sorted(need):
+                if exit_joined((need - {line}) | fired):
+                    need.discard(line)
+            beyond = [a for a in self.actions if a.mech is not None and a.mech.line in need
+                      and (self._doable(a, reach, gate_cells) is None or (a.key and a.key not in keys))]
+            if not beyond:
+                return ""
+            named = "; ".join(f"{_mechanism_words(a.mech, a.kind, 'line ' + str(a.mech.line))}"
+                              f"{' (' + a.key + ' key)' if a.key else ''}" for a in beyond[:4])
+            return (f"with every line set off the exit is joined; missing: a way to {named}, "
+                    "which stands beyond what it opens or beyond the regions reached, or whose key "
+                    "was never reached")
+        return self._blocking_move(reach, exits)
+
+    def _blocking_move(self, reach, exits) -> str:
+        """The first move the body cannot make on the cheapest way from the reached regions to an
+        exit's cells over free cells (a move through a sector some line moves costs little, a
+        move that fails at the map's heights costs much), in words."""
+        regions, m = self.regions, self.machinery
+        goal = {int(c) for a in exits for c in a.cells}
+        edges = regions.grid.edges.reshape(8, -1)
+        moved = np.zeros(len(self.map.sectors), dtype=bool)
+        moved[list(m.moved_sectors())] = True
+        dist: dict[int, int] = {}
+        queue: list[tuple[int, int]] = []
+        for r in reach:
+            for c in regions.regions[r].cells:
+                dist[int(c)] = 0
+                queue.append((0, int(c)))
+        heapq.heapify(queue)
+        prev: dict[int, tuple[int, int]] = {}
+        end = None
+        while queue:
+            d, c = heapq.heappop(queue)
+            if d > dist.get(c, d):
+                continue
+            if c in goal:
+                end = c
+                break
+            for k in range(8):
+                if not regions._valid[k, c]:
+                    continue
+                n = int(regions._dest[k, c])
+                if not regions.free[n]:
+                    continue
+                if edges[k, c]:
+                    w = 1
+                elif moved[regions.doom_grid.sectors_of(c)].any() or moved[regions.doom_grid.sectors_of(n)].any():
+                    w = 20
+                else:
+                    w = 1000
+                if d + w < dist.get(n, 1 << 60):
+                    dist[n], prev[n] = d + w, (c, k)
+                    heapq.heappush(queue, (d + w, n))
+        if end is None:
+            return ("even with every line set off the exit's area is walled off from the regions "
+                    "reached: only a teleporter or a way the map does not show leads in")
+        steps, c = [], end
+        while c in prev:
+            p, k = prev[c]
+            steps.append((p, c, k))
+            c = p
+        dg = regions.doom_grid
+        for p, c, k in reversed(steps):
+            if edges[k, p] or moved[dg.sectors_of(p)].any() or moved[dg.sectors_of(c)].any():
+                continue
+            f0, f1 = float(m.floors[dg.sectors_of(p)].max()), float(m.floors[dg.sectors_of(c)].max())
+            c1 = float(m.ceilings[dg.sectors_of(c)].min())
+            x, y = regions.grid.centre(c)
+            what = (f"a climb of {f1 - f0:.0f} units" if f1 - f0 > regions.body.climb
+                    else f"{c1 - max(f0, f1):.0f} units of headroom")
+            return (f"even with every line set off the exit's area is not joined to the regions "
+                    f"reached: the way there needs {what} at ({x:.0f}, {y:.0f}), which no line changes")
+        return ""
 
     # ----- words -------------------------------------------------------------------------------
 
@@ -468,18 +586,23 @@ def relaxed_body(body=None):
 
 
 def precheck(doom_map: DoomMap, skill: int = 3, body=None) -> tuple[Plan, LevelPlanner]:
-    """The plan on the grid at the body's full radius; when that finds no exit, on the relaxed grid
-    (then `plan.relaxed` is True). The planner that made the plan comes with it."""
+    """The plan on the grid at the body's full radius; when that finds no exit, on the relaxed grid,
+    then on the full and the relaxed grids whose cells also touch the sectors exactly a radius
+    away (a strip two radii wide between higher floors is bridged: see vdsg/doom/grid.py); a plan
+    found on any of those has `plan.relaxed` True. The planner that made the plan comes with it."""
     planner = LevelPlanner(doom_map, skill, body)
     plan = planner.plan()
     if plan.reachable:
         return plan, planner
-    wide = LevelPlanner(doom_map, skill, relaxed_body(body))
-    second = wide.plan()
-    if second.reachable:
-        second.relaxed = True
-        second.searched += plan.searched
-        return second, wide
+    searched = plan.searched
+    for wide_body, touch_edge in ((relaxed_body(body), False), (body, True), (relaxed_body(body), True)):
+        wide = LevelPlanner(doom_map, skill, wide_body, touch_edge)
+        second = wide.plan()
+        searched += second.searched
+        if second.reachable:
+            second.relaxed = True
+            second.searched = searched
+            return second, wide
     return plan, planner
 
 

@@ -15,7 +15,7 @@ from typing import Any, Hashable, Iterable, Sequence
 import numpy as np
 
 from vdsg.navigator.coverage import Coverage
-from vdsg.navigator.explore import Explorer
+from vdsg.navigator.explore import TOWARD_WORDS, Explorer
 from vdsg.navigator.geometry import angle_difference_deg
 from vdsg.navigator.grid import STRAIGHT_COST, Cell
 from vdsg.navigator.mapsource import MapSource
@@ -109,7 +109,13 @@ class Navigator:
         self._last_path: list[int] = []
         self._last_start: int | None = None
         self._steps: list[Target] = []
+        self._last_ahead = None
+        self._toward: list[tuple[Hashable, str]] = []  # the plan steps exploration heads toward
         self._watch: tuple[Hashable, float, int] | None = None  # (target key, best distance, since)
+        self._holding: tuple[Hashable, int] | None = None  # (what the pilot holds for, since)
+        self._set_aside: dict[Hashable, int] = {}  # target key → the decision it may be chosen again
+        self._overran: dict[Hashable, int] = {}  # door or lift → the decision its wait last overran
+        self.waits_given_up = 0
         self.watchdog_fired = 0
         if self.grid.learned.any():
             self.grid.learned[:] = False
@@ -139,10 +145,10 @@ class Navigator:
             self.keys_held_set.add(name)
             self._new_keys.append(name)
 
-    def learn_blocked(self, cells_or_points: Iterable) -> list[Cell]:
+    def learn_blocked(self, cells_or_points: Iterable, protected_too: bool = False) -> list[Cell]:
         """Block cells (Cell values, or (x, y) points) the pilot could not get into.
 
-        Door and lift cells are never blocked, nor the cell planned from; the cells returned are
+        Door and lift cells are not blocked (unless `protected_too`), nor the cell planned from; the cells returned are
         the ones newly blocked. Cached routes are repaired, not searched again.
         """
         cells = []
@@ -153,7 +159,7 @@ class Navigator:
         if self._last_start is not None:
             own = self.grid.unflat(self._last_start)
             cells = [c for c in cells if c != own]
-        new = self.grid.learn_blocked(cells)
+        new = self.grid.learn_blocked(cells, protected_too)
         if new:
             self.explorer.forget()
         return new
@@ -209,7 +215,61 @@ class Navigator:
         notes += [g.reason for g in given_up]
         if choice is None:
             return self._nowhere(x, y, angle, notes, "nowhere left to go", given_up)
-        return self._plan_along(choice, start, x, y, angle, keys, notes, given_up)
+        plan = self._plan_along(choice, start, x, y, angle, keys, notes, given_up)
+        if self._waited_too_long(choice, notes):
+            start, choice = self._choose_from(starts, keys, wanted, given_up)
+            if choice is None:
+                return self._nowhere(x, y, angle, notes, "nowhere left to go", given_up)
+            plan = self._plan_along(choice, start, x, y, angle, keys, notes, given_up)
+        return plan
+
+    def _waited_too_long(self, choice: Choice, notes: list[str]) -> bool:
+        """The wait bound: True (after giving the target up and learning the way blocked, with a
+        note why) when the plan has held position for the same door or lift longer than the map
+        source says its mechanism's cycle can take (`wait_limit`, in decisions; a source without
+        one is bounded by the watchdog alone)."""
+        ahead = self._last_ahead
+        limit_of = getattr(self.source, "wait_limit", None)
+        if ahead is None or not ahead.wait or limit_of is None:
+            self._holding = None
+            return False
+        holds_for = getattr(ahead, "holds_for", None)
+        what = (ahead.mode, holds_for)
+        again = self.decision - self._overran.get(holds_for, -self.watch_decisions) < self.watch_decisions
+        if (self._holding is None or self._holding[0] != what) and not again:
+            self._holding = (what, self.decision)
+            return False
+        limit = limit_of(ahead)
+        waited = 0 if self._holding is None or self._holding[0] != what else self.decision - self._holding[1]
+        if limit is None or (waited < limit and not again):
+            return False
+        # The same door or lift overran within the watchdog's window: no second full wait.
+        self._holding = None
+        self._overran_before = self._overran.get(holds_for, self.decision)
+        self._overran[holds_for] = self.decision
+        self.waits_given_up += 1
+        doing = self.source.way(ahead)[1] if self.source.way(ahead) else ahead.mode
+        why = (f"held position {waited} decisions {doing} (its cycle: {limit})" if waited >= limit else
+               f"{doing} again, {self.decision - self._overran_before} decisions after it last overran")
+        beyond = getattr(ahead, "beyond", None)
+        # The cell past the move that did not come true is blocked even on a door or a lift: it
+        # was waited for a whole cycle (forgotten, as every learned block, when nothing is left).
+        cells = [beyond] if beyond is not None else []
+        cells += list(getattr(ahead, "mechanism_cells", ()))  # a lift that never came: routes avoid it
+        blocked = self.learn_blocked([self.grid.unflat(c) for c in cells], protected_too=True)
+        target = choice.target
+        if target.kind in ("unvisited", "coverage"):  # no more exploring toward that place for now
+            for key, label in self._toward:
+                if target.label == f"{TOWARD_WORDS}{label}":
+                    self._set_aside[("toward", key)] = self.decision + self.watch_decisions
+        if target.kind in ("step", "unvisited", "coverage"):
+            self._give_up(target, why, notes, "the way past it learned blocked" if blocked else "")
+        else:  # an exit, a key, a pickup: chosen again only after the watchdog's window
+            self._set_aside[target.key] = self.decision + self.watch_decisions
+            self.explorer.forget()
+            notes.append(f"{why}: {'the way past it learned blocked; ' if blocked else ''}"
+                         f"{target.label} set aside for {self.watch_decisions} decisions")
+        return True
 
     def _no_progress(self, choice: Choice, start: int, notes: list[str]) -> bool:
         """The watchdog: True (after giving the target up, with a note why) when the route to the
@@ -225,20 +285,27 @@ class Navigator:
         self._watch = None
         self.watchdog_fired += 1
         why = f"no progress toward {target.label} in {self.watch_decisions} decisions"
+        return self._give_up(target, why, notes)
+
+    def _give_up(self, target: Target, why: str, notes: list[str], done: str = "") -> bool:
+        """Give `target` up for now (a plan step skipped, an exploration target counted seen, else
+        the route's next cell learned blocked); the note says why. True when the choice must be
+        made again."""
         if target.kind == "step":
             self.source.give_up_step(target, why)
             self._steps = [t for t in self._steps if t.key != target.key]
-            notes.append(f"{why}: trying another step of the plan")
+            notes.append(f"{why}: {done + '; ' if done else ''}trying another step of the plan")
         elif target.kind in ("unvisited", "coverage"):
             self.coverage.visited.reshape(-1)[target.cells] = True  # counted seen: choose another
             self.explorer.forget()
-            notes.append(f"{why}: exploring elsewhere")
+            notes.append(f"{why}: {done + '; ' if done else ''}exploring elsewhere")
         else:
-            blocked = self.learn_blocked_ahead(1)
-            notes.append(f"{why}: the route's next cell learned blocked" if blocked else
+            blocked = [] if done else self.learn_blocked_ahead(1)
+            notes.append(f"{why}: {done}" if done else
+                         f"{why}: the route's next cell learned blocked" if blocked else
                          f"{why}: routing afresh")
             self.explorer.forget()
-            return bool(blocked)
+            return bool(blocked or done)
         return True
 
     def _choose_from(self, starts: list[int], keys: int, wanted, given_up: list[GiveUp]):
@@ -254,15 +321,21 @@ class Navigator:
 
     def _choose(self, start: int, keys: int, wanted) -> tuple[Choice | None, list[Target]]:
         source = self.source
-        pickups = [source.pickup_target(p) for p in self.memory.filter(wanted)]
-        exits = source.exit_targets
+        aside = {key for key, until in self._set_aside.items() if until > self.decision}
+        pickups = [t for t in (source.pickup_target(p) for p in self.memory.filter(wanted))
+                   if t.key not in aside]
+        exits = [t for t in source.exit_targets if t.key not in aside]
         needed = []
         if exits and not any(self.router.route(t, start, keys) for t in exits):
             available = {name: source.key_bits((name,)) for name in source.key_targets}
             for name in keys_the_exit_needs(self.router, start, keys, exits, available):
-                needed.append(source.key_targets[name])
+                if source.key_targets[name].key not in aside:
+                    needed.append(source.key_targets[name])
+        # Exploring goes first toward the plan's steps that cannot be routed to yet.
+        self._toward = [(t.key, t.label) for t in self._steps if ("toward", t.key) not in aside]
+        toward = tuple((tuple(t.point), t.label) for t in self._steps if ("toward", t.key) not in aside)
         return choose(self.router, start, keys, pickups, exits, needed,
-                      lambda: self.explorer.choose(start, keys, self.decision), self._steps)
+                      lambda: self.explorer.choose(start, keys, self.decision, toward), self._steps)
 
     def _plan_along(self, choice: Choice, start: int, x, y, angle, keys, notes, given_up) -> Plan:
         source = self.source
@@ -273,6 +346,7 @@ class Navigator:
         path = whole[:HORIZON_CELLS]
         self._last_path = path
         ahead = source.look_ahead(self.grid.passable_edges(keys), path, x, y, angle)
+        self._last_ahead = ahead
         if route.cost(start) == 0 or (source.arrive_in_line and ahead.mode == "walk"
                                        and ahead.index == len(path) - 1 and target.kind == "pickup"
                                        and route.cost(path[-1]) == 0):
