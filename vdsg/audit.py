@@ -133,7 +133,8 @@ class AuditReport:
                     and self.torn_line != self.first_bad_line else "")
             return printable(f"FAILED at line {self.first_bad_line}: {self.problem}{torn}")
         steps = f"{self.decisions} decisions" + (f", {self.actions} button-level steps" if self.actions else "")
-        checked = f"{steps} and {self.events} events re-checked against the spec and the replayed orders"
+        events = f"{self.events} event" + ("" if self.events == 1 else "s")
+        checked = f"{steps} and {events} re-checked against the spec and the replayed orders"
         if self.torn_line is not None:
             return printable(
                 f"torn last line, {self.decisions} decisions intact: line {self.torn_line} holds {self.torn_bytes} "
