@@ -114,9 +114,11 @@ SECTION = re.compile(r"§\s*(\d+(?:\.\d+)*)(?:\s*[–-]\s*§?(\d+(?:\.\d+)*))?")
 HEADING = re.compile(r"^#+\s+§(\d+(?:\.\d+)*)\b", re.MULTILINE)
 # What a clone does not contain: the design notes and engine notes the project was started from.
 # This module names them in order to forbid them, so it is the one file not searched for them.
-# The names are built from pieces so that this file, which must name them, does not cite them.
-OUTSIDE = (re.compile(r"\bDESIGN\b"), re.compile(re.escape("../" + "shared")),
-           re.compile(re.escape("shared/" + "reference")),
+# The names are built from pieces so that this file, which must name them, does not cite them;
+# joined at run time, not with `+` between literals, which the compiler folds into one constant
+# (the compiled module under __pycache__ would then hold the name whole).
+OUTSIDE = (re.compile(r"\bDESIGN\b"), re.compile(re.escape("/".join(("..", "shared")))),
+           re.compile(re.escape("/".join(("shared", "reference")))),
            re.compile(r"doom-facts|doom-linedefs|wolf3d-rules"))
 
 
@@ -185,7 +187,8 @@ def test_the_citation_check_catches_a_bad_citation() -> None:
     assert match is not None
     assert [s for pair in SECTION.findall(match["sections"]) for s in pair if s] == ["1.1", "1.3", "5"]
     assert all(any(p.search(t) for p in OUTSIDE) for t in (
-        "see DESIGN" + " §3", "../" + "shared/x.md", "shared/" + "reference/", "doom-" + "facts §2"))
+        " ".join(("see DESIGN", "§3")), "/".join(("..", "shared", "x.md")), "/".join(("shared", "reference", "")),
+        "-".join(("doom", "facts §2"))))
     assert not any(p.search("by design, the designer's docs/design.md") for p in OUTSIDE)
 
 
