@@ -147,8 +147,8 @@ class Features:
 
 def analyse(doom_map: DoomMap, skill: int) -> Features:
     """Doors, lifts, switches, exits and keys of a map from its specials and things."""
-    by_tag = _sectors_by_tag(doom_map)
-    neighbours = _sector_neighbours(doom_map)
+    by_tag = {tag: sectors for tag, sectors in doom_map.sectors_by_tag().items() if tag}
+    neighbours = doom_map.sector_neighbours()
     features = Features()
     _find_doors(doom_map, by_tag, neighbours, features)
     _find_lifts(doom_map, by_tag, neighbours, features)
@@ -180,23 +180,6 @@ def _switch_kind(special: int) -> str:
     if special in SWITCH_LIFTS:
         return "lift"
     return "other"
-
-
-def _sectors_by_tag(doom_map: DoomMap) -> dict[int, list[int]]:
-    by_tag: dict[int, list[int]] = {}
-    for sector in doom_map.sectors:
-        if sector.tag:
-            by_tag.setdefault(sector.tag, []).append(sector.index)
-    return by_tag
-
-
-def _sector_neighbours(doom_map: DoomMap) -> dict[int, set[int]]:
-    neighbours: dict[int, set[int]] = {s.index: set() for s in doom_map.sectors}
-    for line in doom_map.linedefs:
-        if line.two_sided and line.front != line.back:
-            neighbours[line.front].add(line.back)
-            neighbours[line.back].add(line.front)
-    return neighbours
 
 
 def _find_doors(doom_map, by_tag, neighbours, features: Features) -> None:

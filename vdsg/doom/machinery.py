@@ -106,10 +106,8 @@ class Machinery:
         self.segments = doom_map.segments()
         self.floors = np.array([s.floor for s in doom_map.sectors], dtype=float)
         self.ceilings = np.array([s.ceiling for s in doom_map.sectors], dtype=float)
-        self.neighbours = _neighbours(doom_map)
-        self.by_tag: dict[int, list[int]] = {}
-        for sector in doom_map.sectors:
-            self.by_tag.setdefault(sector.tag, []).append(sector.index)
+        self.neighbours = doom_map.sector_neighbours()
+        self.by_tag = doom_map.sectors_by_tag()
         self.mechanisms: dict[int, Mechanism] = {}
         for line in doom_map.linedefs:
             row = sp.special(line.special)
@@ -415,10 +413,3 @@ class Machinery:
         return int(math.ceil(2 * travel / row.speed)) + row.wait
 
 
-def _neighbours(doom_map: DoomMap) -> dict[int, set[int]]:
-    out: dict[int, set[int]] = {s.index: set() for s in doom_map.sectors}
-    for line in doom_map.linedefs:
-        if line.two_sided and line.front != line.back:
-            out[line.front].add(line.back)
-            out[line.back].add(line.front)
-    return out

@@ -140,6 +140,22 @@ class DoomMap:
                 return thing
         raise WadError(f"map `{self.name}` in `{self.source}` has no start for player 1 and no deathmatch start")
 
+    def sector_neighbours(self) -> dict[int, set[int]]:
+        """Each sector's neighbours: the sectors across its two-sided lines."""
+        neighbours: dict[int, set[int]] = {s.index: set() for s in self.sectors}
+        for line in self.linedefs:
+            if line.two_sided and line.front != line.back:
+                neighbours[line.front].add(line.back)
+                neighbours[line.back].add(line.front)
+        return neighbours
+
+    def sectors_by_tag(self) -> dict[int, list[int]]:
+        """The sectors of each tag (tag 0 too), in sector order."""
+        by_tag: dict[int, list[int]] = {}
+        for sector in self.sectors:
+            by_tag.setdefault(sector.tag, []).append(sector.index)
+        return by_tag
+
     def segments(self) -> np.ndarray:
         """All linedefs as an (N, 4) float array x1, y1, x2, y2, in linedef order."""
         return np.array([(*ln.v1, *ln.v2) for ln in self.linedefs], dtype=np.float64).reshape(-1, 4)
