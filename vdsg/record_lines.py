@@ -481,6 +481,9 @@ class HeaderLine(Line):
     level_plan: tuple[str, ...] | None = json_field(array(STRING), optional=True,
                                                     doc="the engine's causal plan to the exit as sentences (the whole"
                                                         " plan, then one per step), when it makes one")
+    time_limit: dict | None = json_field(OBJECT, optional=True,
+                                         doc="the game-time limit fitted to the map's level plan (`--timeout fit`): its"
+                                             " seconds (the same as `config.timeout_s`), the rule and what it was reckoned from")
     doors: Any = json_field(ANY, optional=True, doc="the lane's door protocol, when it has one")
     world: Any = json_field(ANY, optional=True, doc="the fake engine's scripted world, thing by thing, when it is the fake engine")
     gymnasium: dict | None = json_field(OBJECT, optional=True, doc="a Gymnasium wrapper's record (vdsg/doom/gymnasium_wrapper.py): "

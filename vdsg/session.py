@@ -6,7 +6,7 @@ one place and everything configured goes into the record's header.
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Any, Sequence
 
@@ -38,6 +38,9 @@ class RunConfig:
     resolution: str = "320x240"
     seed: int = 1
     timeout_s: float | None = 180.0  # game time; None: a scenario's own time-out
+    # DOOM: replace timeout_s by the limit that fits the map's level plan (`vdsg play`'s default);
+    # without a navigator there is no plan, and timeout_s stays.
+    fit_timeout: bool = False
     actor: str = "rules"
     scenario: str | None = None  # DOOM: a ViZDoom scenario by name or a path to its .cfg
     memory: str | None = None  # the evidence memory's file (actor `memory`)
@@ -55,6 +58,8 @@ class RunConfig:
         for key in ("scenario", "memory"):
             if out[key] is None:
                 del out[key]
+        if not out["fit_timeout"]:
+            del out["fit_timeout"]
         if self.world:
             out["world_things"] = len(self.world)
         return out
@@ -131,6 +136,9 @@ def engine_arsenal(engine: str) -> frozenset:
 
 
 def build_engine(cfg: RunConfig) -> Engine:
+    if cfg.fit_timeout and (cfg.engine != "doom" or cfg.scenario is not None):
+        raise EngineError("a time limit fitted to the map needs a DOOM map's level plan "
+                          "(not a scenario's or another engine's); give the limit in seconds")
     if cfg.engine == "doom":
         from vdsg.doom.adapter import DEFAULT_MAP, DEFAULT_SKILL, VizDoomEngine
 
@@ -217,6 +225,8 @@ def build_run(cfg: RunConfig, *, record_path: Path | None = None, console: Conso
         engine.close()
         raise
     chosen = actor if actor is not None else build_actor(cfg, engine)
+    if cfg.fit_timeout:  # the limit the lane fitted to the map is the one the header holds the run to
+        cfg = replace(cfg, timeout_s=engine.timeout_s)
     config = cfg.to_json()
     config["actor"] = getattr(chosen, "name", type(chosen).__name__)
     if cfg.memory is not None:

@@ -50,6 +50,32 @@ def test_timeout_bounds_are_the_engine_s_own_decision(capsys, no_engine):
     assert f"from {low:g} s (one decision)" in _one_line(capsys)
 
 
+def test_a_timeout_that_is_neither_seconds_nor_fit_is_refused(capsys, no_engine):
+    assert main(["play", "--timeout", "soon"]) == 2
+    assert _one_line(capsys) == "vdsg: --timeout must be a number of seconds or `fit`, not `soon`"
+
+
+@pytest.mark.parametrize("argv", [["--engine", "wolf"], ["--scenario", "basic"]])
+def test_a_fitted_timeout_is_refused_where_there_is_no_doom_level_plan(argv, capsys, no_engine):
+    assert main(["play", *argv, "--timeout", "fit"]) == 2
+    assert "--timeout fit needs a DOOM map's level plan" in _one_line(capsys)
+
+
+def test_the_default_limit_is_fitted_on_a_doom_map_only():
+    from vdsg.commands.play import config_from
+    from vdsg.cli import build_parser
+
+    def config(*argv):
+        return config_from(build_parser().parse_args(["play", *argv]))
+
+    assert config().fit_timeout and config("--timeout", "FIT").fit_timeout
+    assert not config("--timeout", "90").fit_timeout and config("--timeout", "90").timeout_s == 90
+    wolf = config("--engine", "wolf")
+    assert not wolf.fit_timeout and wolf.timeout_s == 180
+    scenario = config("--scenario", "basic")
+    assert not scenario.fit_timeout and scenario.timeout_s is None
+
+
 def test_an_empty_map_name_is_refused(capsys, no_engine):
     assert main(["play", "--map", ""]) == 2
     assert "--map must name a map" in _one_line(capsys)

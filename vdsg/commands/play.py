@@ -46,9 +46,10 @@ def add_engine_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--actor", choices=ACTORS, default="rules", help="who proposes goals (default: the rule policy; memory: the rules with the evidence memory of --memory)")
     parser.add_argument("--memory", metavar="PATH", help="the evidence memory file the memory actor consults and learns into after the run (created when missing)")
     parser.add_argument("--order", action="append", default=[], metavar="TEXT", help="a standing order, e.g. 'hold fire' (repeatable)")
-    parser.add_argument("--timeout", type=float, metavar="SECONDS",
-                        help=f"game-time limit, from one decision to a day (default {DEFAULT_TIMEOUT_S:g}; "
-                             "with --scenario, the scenario's own)")
+    parser.add_argument("--timeout", metavar="SECONDS|fit",
+                        help="game-time limit, from one decision to a day, or `fit`: the limit that fits the "
+                             "map's level plan (DOOM maps' default; Wolfenstein's is "
+                             f"{DEFAULT_TIMEOUT_S:g}; with --scenario, the scenario's own)")
     parser.add_argument("--no-eye", action="store_true", help="do not run the eye (the engine's own state still decides)")
     parser.add_argument("--sign", metavar="KEY", help="sign the record's end with this private key (vdsg keygen); "
                         "check it with `vdsg audit --key PUBLIC`")
@@ -69,10 +70,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def config_from(args: argparse.Namespace, seed: int | None = None) -> RunConfig:
     """The RunConfig of the command line; a time limit that is not a positive number of seconds,
     or a negative seed, is refused here (one line, exit 2) before any engine starts."""
-    low, high = timeout_bounds(args.engine)
-    if args.timeout is not None and not (math.isfinite(args.timeout) and low <= args.timeout <= high):
-        raise VdsgError(f"--timeout must be from {low:g} s (one decision) to {high:g} s of game time, "
-                        f"not `{args.timeout:g}`")
+    seconds, fit = timeout_from(args)
     if args.map is not None and not args.map.strip():
         raise VdsgError("--map must name a map, not an empty string")
     if args.data is not None:
@@ -87,7 +85,10 @@ def config_from(args: argparse.Namespace, seed: int | None = None) -> RunConfig:
         raise VdsgError(f"--memory is for --actor memory, not `{args.actor}`")
     if args.scenario is not None and args.engine != "doom":
         raise VdsgError("--scenario is a DOOM option: ViZDoom's scenarios run on the DOOM engine")
-    timeout = args.timeout if args.timeout is not None else (None if args.scenario else DEFAULT_TIMEOUT_S)
+    if fit and (args.scenario is not None or args.engine != "doom"):
+        raise VdsgError("--timeout fit needs a DOOM map's level plan: give a scenario or a Wolfenstein run "
+                        "its limit in seconds")
+    timeout = seconds if seconds is not None else (None if args.scenario else DEFAULT_TIMEOUT_S)
     chosen = args.seed if seed is None else seed
     if chosen < 0:
         raise VdsgError(f"--seed must not be negative, not `{chosen}`")
@@ -95,10 +96,29 @@ def config_from(args: argparse.Namespace, seed: int | None = None) -> RunConfig:
         raise VdsgError("--resolution is a DOOM option; the Wolfenstein engine renders Wolf3D's 320x200 view")
     return RunConfig(
         engine=args.engine, iwad=args.iwad, pwads=tuple(args.wad), map=args.map, skill=args.skill,
-        resolution=args.resolution or RunConfig.resolution, seed=chosen, timeout_s=timeout,
+        resolution=args.resolution or RunConfig.resolution, seed=chosen, timeout_s=timeout, fit_timeout=fit,
         actor=args.actor, scenario=args.scenario, memory=args.memory, orders=tuple(args.order), data_dir=args.data, visible=getattr(args, "visible", False),
         eye=not args.no_eye,
     )
+
+
+def timeout_from(args: argparse.Namespace) -> tuple[float | None, bool]:
+    """(seconds, fit) of --timeout: a number of seconds within the engine's bounds, `fit`, or, when
+    not given, `fit` on a DOOM map and nothing elsewhere (the engine's or the scenario's own)."""
+    text = getattr(args, "timeout", None)
+    if text is None:
+        return None, args.engine == "doom" and args.scenario is None
+    if isinstance(text, str) and text.strip().lower() == "fit":
+        return None, True
+    try:
+        seconds = float(text)
+    except (TypeError, ValueError):
+        raise VdsgError(f"--timeout must be a number of seconds or `fit`, not `{text}`") from None
+    low, high = timeout_bounds(args.engine)
+    if not (math.isfinite(seconds) and low <= seconds <= high):
+        raise VdsgError(f"--timeout must be from {low:g} s (one decision) to {high:g} s of game time, "
+                        f"not `{seconds:g}`")
+    return seconds, False
 
 
 def run(args: argparse.Namespace) -> int:

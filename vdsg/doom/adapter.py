@@ -362,6 +362,11 @@ class VizDoomEngine:
             raise EngineError(f"vizdoom stopped: {type(exc).__name__}") from None
         return self._guard.observed(self._observe(self._tic + int(tics)))
 
+    def set_timeout(self, seconds: float) -> None:
+        """The game-time limit of the episodes started from now on (ViZDoom takes it after init)."""
+        self.timeout_s = float(seconds)
+        self._game.set_episode_timeout(int(self.timeout_s * TICS_PER_SECOND))
+
     def console_command(self, text: str) -> None:
         """Send a console command (`give shotgun`). It changes the game: for tests, never in a measured run."""
         self._game.send_game_command(text)

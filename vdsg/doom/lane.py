@@ -14,6 +14,7 @@ from vdsg.senses.eye.sense import EyeSense
 from vdsg.senses.motion import MotionSense
 from vdsg.doom.door_rays import DoorRays
 from vdsg.navigator.grid import key_mask
+from vdsg.doom.levelplan import FIT_FACTOR, FIT_FLOOR_S
 from vdsg.doom.mapsource import doom_navigator, navigator_from_wad
 from vdsg.navigator.navigator import Navigator, level_plan_header, navigator_header
 from vdsg.navigator.steering import NavigatorRouter
@@ -79,6 +80,10 @@ def doom_lane(cfg, engine) -> Lane:
     header = {"navigator": None if nav is None else doom_navigator_header(nav)}
     if nav is not None:
         header["level_plan"] = level_plan_header(nav)
+        if cfg.fit_timeout:
+            limit = nav.source.time_limit(engine.units)
+            engine.set_timeout(limit["seconds"])
+            header["time_limit"] = {**limit, "rule": TIME_LIMIT_RULE}
     motion = MotionSense(engine.units, nav)
     senses: list = [motion]
     if cfg.eye:
@@ -93,6 +98,8 @@ def doom_lane(cfg, engine) -> Lane:
                 senses=tuple(senses), header=header, extras={"navigator": nav})
 
 
+TIME_LIMIT_RULE = (f"{FIT_FACTOR:g} x the plan's walk at the player's top running speed plus one of the map's "
+                   f"slowest door or lift cycles per step, at least {FIT_FLOOR_S:g} s")
 WATCH_SLACK_SECONDS = 3.0  # beyond the slowest door or lift cycle: turning, braking, a door's opening
 
 

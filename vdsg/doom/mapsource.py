@@ -17,7 +17,7 @@ from vdsg.doom.ahead import Ahead, look_ahead
 from vdsg.doom.adapter import UNITS
 from vdsg.doom.doors import Features, analyse, key_colour
 from vdsg.doom.grid import DoomGrid, doom_body
-from vdsg.doom.levelplan import precheck
+from vdsg.doom.levelplan import RUN_UNITS_PER_TIC, fitting_time_limit_s, plan_walk_length, precheck
 from vdsg.doom.progress import PlanProgress
 from vdsg.doom.sentences import locked_door_near, way
 from vdsg.doom.targets import exit_targets, key_targets, pickup_target
@@ -132,6 +132,17 @@ class DoomMapSource:
         cycles = [self.machinery.cycle_tics(line) for line in self.machinery.movers.get(sector, ())]
         tics = max((c for c in cycles if c is not None), default=0) or self.slowest_cycle_tics()
         return max(1, math.ceil(tics / self.tics_per_decision))
+
+    def time_limit(self, units) -> dict:
+        """The game-time limit that fits this map's plan (levelplan.fitting_time_limit_s: its walk
+        at the player's top running speed and one of the map's slowest door or lift cycles per
+        step, times a factor, never below a floor), with what it was reckoned from."""
+        pace = RUN_UNITS_PER_TIC * units.tics_per_decision
+        seconds = fitting_time_limit_s(self.level_plan, self.spawn, pace, units.tics_per_decision,
+                                       units.tics_per_second, self.slowest_cycle_tics())
+        return {"seconds": seconds, "plan_reachable": self.level_plan.reachable,
+                "plan_steps": len(self.level_plan.steps),
+                "plan_walk_m": round(plan_walk_length(self.level_plan, self.spawn) / units.units_per_metre, 1)}
 
     def slowest_cycle_tics(self) -> int:
         """The longest go-and-come-back of any door or lift on the map, in tics (0: none)."""
