@@ -15,13 +15,19 @@ from typing import Protocol
 
 from vdsg.decision import Admission
 from vdsg.engines.base import Units
-from vdsg.facts import CLEARANCE_BEARINGS, Arm, Enemy, Facts, Pickup, best_health, relative_bearing, suspects
+from vdsg.facts import CLEARANCE_BEARINGS, Arm, Enemy, Facts, Pickup, best_health, relative_bearing, suspects, wrap_deg
 from vdsg.spec import BUTTONS, Button, Goal, SLOT_OF, select_button
 from vdsg.spec.mask import ButtonVector
 
 ROUTED_GOALS = (Goal.EXPLORE, Goal.HEAL, Goal.RESUPPLY)  # the goals whose movement the route decides
 MAX_TURN_DEG = 120.0  # per decision; a person's flick, and enough to face any waypoint in two
 BACKPEDAL_WITHIN_M = 2.5  # an enemy this close is backed away from while firing
+# Holding position (a lift on its way or riding it, a door opening) longer than LOOK_AFTER_S, the
+# pilot looks about: half its field of view to one side of the way on, then the other, each for
+# LOOK_HOLD_S, so what comes while it waits is seen (and a long ride is not a dead stare).
+LOOK_AFTER_S = 2.0
+LOOK_HOLD_S = 0.5
+LOOKING_WORDS = "looking about while it waits"
 
 
 @dataclass(frozen=True)
@@ -116,18 +122,26 @@ class Actuator:
         self._dodge_side = 1.0
         self._scan_side = 1.0
         self._last_pose = None
+        self._waited = 0  # decisions in a row holding position for the route
+        self._held = False
+        self._look_anchor = 0.0  # the bearing (absolute degrees) the looking about swings round
 
     def reset(self) -> None:
         self._dodge_side = 1.0
         self._scan_side = 1.0
         self._last_pose = None
         self._pausing = False
+        self._waited = 0
+        self._held = False
         if self.escape is not None:
             self.escape.reset()
 
     def act(self, goal: Goal, facts: Facts, admission: Admission) -> Actuation:
         self._pausing = False
+        self._held = False
         motion, target, detail, key = self._behave(goal, facts, admission)
+        if not self._held:
+            self._waited = 0
         if self.escape is not None:
             # A fight or a dodge keeps its own footwork; everything else yields to an escape.
             escaping = self.escape.motion(facts, allowed=goal not in (Goal.ATTACK, Goal.DODGE))
@@ -289,10 +303,30 @@ class Actuator:
         self._pausing = steer.pausing or steer.wait
         key = f"route|{steer.target}"
         if steer.wait:
-            return replace(self._brake(f), use=steer.use_now), steer.reason, key
+            self._held, self._waited = True, self._waited + 1
+            look = self._look_about(f, steer.waypoint)
+            if look is None:
+                return replace(self._brake(f), use=steer.use_now), steer.reason, key
+            return (replace(self._brake(f), use=steer.use_now, turn_deg=look),
+                    f"{steer.reason}; {LOOKING_WORDS}", key)
         if steer.waypoint is None:
             return replace(self._wander(f), use=steer.use_now), steer.reason, key
         return replace(self._head_for(f, steer.waypoint), use=steer.use_now), steer.reason, key
+
+    def _look_about(self, f: Facts, way_on: tuple[float, float] | None) -> float | None:
+        """The turn that looks about while holding position (LOOK_AFTER_S on): to half the field
+        of view left of the way on (as it lay when the looking began; the facing then, when the
+        way on is where the pilot stands), then right, LOOK_HOLD_S each; None before then."""
+        per_decision = self.units.seconds_per_decision
+        after = math.ceil(LOOK_AFTER_S / per_decision)
+        if self._waited <= after:
+            return None
+        if self._waited == after + 1:
+            near = way_on is None or math.hypot(way_on[0] - f.pose.x, way_on[1] - f.pose.y) < self.units.player_radius
+            self._look_anchor = f.pose.angle_deg + (0.0 if near else relative_bearing(f.pose, *way_on))
+        hold = max(1, round(LOOK_HOLD_S / per_decision))
+        side = 1.0 if ((self._waited - after - 1) // hold) % 2 == 0 else -1.0
+        return wrap_deg(self._look_anchor + side * self.units.fov_deg / 2 - f.pose.angle_deg)
 
     def _brake(self, f: Facts) -> Motion:
         """Hold still: in an engine that coasts, push against the drift of the last decision (a run

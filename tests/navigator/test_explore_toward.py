@@ -45,3 +45,29 @@ def test_a_wait_that_overran_on_the_way_toward_a_place_stops_exploring_toward_it
         fired.append(nav._waited_too_long(choice, notes))
     assert fired.index(True) == 3 and any("held position 3 decisions" in n for n in notes)
     assert nav._set_aside[("toward", key)] > nav.decision  # not explored toward for a while
+
+
+def test_no_second_lap_while_learned_blocks_hide_unvisited_cells():
+    """The near half of a hall is covered and a wall of learned blocks hides the far half: the
+    plan forgets the blocks and goes on to the far half in the first lap, not a second lap."""
+    nav, start = _explorer_in_a_long_hall()
+    grid = nav.grid
+    for x in range(16, 1000, 16):
+        for y in range(16, 256, 16):
+            cell = grid.cell_of(x, y)
+            if cell is not None:
+                nav.coverage.visit(cell.ix, cell.iy)
+    wall = [grid.cell_of(1040, y) for y in range(0, 257, 8)]
+    assert nav.learn_blocked([c for c in wall if c is not None])
+    assert nav.explorer.choose(start, 0, 1, lap_allowed=False) is None
+    assert nav.coverage.lap == 1
+    plan = nav.plan(64.0, 128.0, 0.0)
+    assert any(n.startswith("forgot ") for n in plan.notes)
+    assert plan.target_kind == "unvisited" and plan.target[0] > 1000 and nav.coverage.lap == 1
+
+
+def test_a_lap_still_begins_when_everything_reachable_is_covered():
+    nav, start = _explorer_in_a_long_hall()
+    nav.coverage.visited[:] = True
+    choice = nav.explorer.choose(start, 0, 1)
+    assert choice is not None and choice.target.kind == "coverage" and nav.coverage.lap == 2

@@ -134,6 +134,67 @@ def test_a_lift_gone_back_up_before_the_next_step_is_pressed_again():
     assert not source.progress.states[0].done
 
 
+def _lift_plan_with_a_key_after(nav):
+    source = nav.source
+    plan = source.level_plan
+    key = Step("key", None, None, "blue", (), ((540.0, 128.0),), None, (540.0, 128.0), 0, "the blue key")
+    source.progress = PlanProgress(Plan(True, False, [plan.steps[0], key, *plan.steps[1:]]),
+                                   source.machinery, source.doom_grid)
+    return source
+
+
+def test_a_lift_that_keeps_going_back_is_set_off_again_at_most_twice():
+    from vdsg.doom.progress import AGAIN_AT_MOST
+
+    nav = _navigator(*_lift_map())
+    source = _lift_plan_with_a_key_after(nav)
+    x, y, facing = _at_step(nav)
+    notes = []
+    for _ in range(AGAIN_AT_MOST + 2):  # pressed, down, back up before the key: again and again
+        notes += nav.plan(x, y, facing).notes
+        source.update_heights([(1, 0.0, 256.0)])
+        notes += nav.plan(x, y, facing).notes
+        source.update_heights([(1, 96.0, 256.0)])
+        notes += nav.plan(x, y, facing).notes
+    again = [n for n in notes if "plan step 1 again" in n]
+    assert len(again) == AGAIN_AT_MOST and again[-1].endswith("the last time")
+    assert source.progress.states[0].done
+
+
+def test_a_lift_ridden_and_left_is_not_pressed_again_when_it_goes_back():
+    nav = _navigator(*_lift_map())
+    source = _lift_plan_with_a_key_after(nav)
+    x, y, facing = _at_step(nav)
+    nav.plan(x, y, facing)
+    source.update_heights([(1, 0.0, 256.0)])  # down
+    notes = nav.plan(x, y, facing).notes
+    notes += nav.plan(288, 128, 0.0).notes  # on the lift
+    source.update_heights([(1, 96.0, 256.0)])  # up, with the pilot
+    notes += nav.plan(288, 128, 0.0).notes
+    notes += nav.plan(400, 128, 0.0).notes  # off it, at the top
+    source.update_heights([(1, 0.0, 256.0)])  # the lift goes on moving: down, and up again
+    notes += nav.plan(400, 128, 0.0).notes
+    source.update_heights([(1, 96.0, 256.0)])
+    notes += nav.plan(400, 128, 0.0).notes
+    assert any("plan step 1 done" in n for n in notes)
+    assert not any("plan step 1 again" in n for n in notes)
+    assert source.progress.states[0].done and source.progress.states[0].entered
+
+
+def test_a_door_to_push_is_never_set_off_again_by_the_plan():
+    rooms, specials = _door_between(special_on_faces=1)  # a repeatable door: it closes again
+    nav = _navigator(rooms, specials)
+    state = nav.source.progress.states[0]
+    assert state.step.kind == "push"
+    x, y, facing = _at_step(nav)
+    nav.plan(x, y, facing)
+    nav.source.update_heights([(1, 0.0, 128.0)])  # open
+    notes = nav.plan(x, y, facing).notes
+    nav.source.update_heights([(1, 0.0, 0.0)])  # closed again before the exit
+    notes += nav.plan(x, y, facing).notes
+    assert state.done and not any("again" in n for n in notes)
+
+
 def test_holding_for_a_lift_that_never_comes_ends_after_its_own_cycle():
     nav = _navigator(*_lift_map())
     nav.watch_decisions = 1000  # the watchdog alone would wait far longer

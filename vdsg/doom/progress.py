@@ -30,6 +30,10 @@ from vdsg.doom.machinery import Machinery
 from vdsg.navigator.route import Target
 
 ACTING_KINDS = ("switch", "push", "walk", "gun", "teleport")  # the steps that set off a line
+# How many times a step is set off again because its door or lift went back before the next step
+# was done; after that it stays done (the next step is pursued, or exploring finds the way),
+# rather than the pilot walking back to the same switch for the rest of the episode.
+AGAIN_AT_MOST = 2
 
 
 @dataclass
@@ -40,6 +44,10 @@ class StepState:
     how: str = ""  # why it counts as done, in words
     skipped: bool = False  # given up on since the last replan
     seen_moved: bool = False  # its sectors were seen away from their start since it was done
+    # The pilot stood in one of its sectors since it was done: the door was passed or the lift
+    # boarded, so it is not set off again when it goes back.
+    entered: bool = False
+    again: int = 0  # times set off again (at most AGAIN_AT_MOST)
 
 
 class PlanProgress:
@@ -81,6 +89,7 @@ class PlanProgress:
         """The pilot at (x, y) holding `keys_held`; `pressed_line`: the line USE was last pressed
         on since the previous call (None: no press)."""
         last, self._last = self._last, (x, y)
+        self._note_use(x, y)
         self._undo_returned()
         for state in self.states:
             if state.done:
@@ -93,12 +102,27 @@ class PlanProgress:
                 for other in self.states:  # a step done: replan, skipped steps are tried again
                     other.skipped = False
 
+    def _note_use(self, x: float, y: float) -> None:
+        """Mark the done steps whose sectors the pilot stands in."""
+        here = self.dg.sector_at(x, y)
+        if here is None:
+            return
+        for state in self.states:
+            if state.done and not state.entered and here in state.step.sectors:
+                state.entered = True
+
     def _undo_returned(self) -> None:
         """A repeatable line whose door or lift has gone back to its start before the next step
-        was done (the lift came back up before the pilot got on) is to be set off again."""
+        was done (the lift came back up before the pilot got on) is to be set off again. Not a
+        door to push (the route opens a door on its way itself), not a step whose door or lift
+        the pilot has stood in since it was done (passed it, boarded it): it served, and walking
+        back to set it off again would undo the progress it made; and not more than
+        AGAIN_AT_MOST times."""
         for i, state in enumerate(self.states):
             step = state.step
             if not state.done or step.kind not in ACTING_KINDS or step.line is None or not step.sectors:
+                continue
+            if step.kind == "push" or state.entered or state.again >= AGAIN_AT_MOST:
                 continue
             mech = self.machinery.mechanisms.get(step.line)
             if mech is None or not mech.special.repeatable or self.machinery.cycle_tics(step.line) is None:
@@ -107,9 +131,11 @@ class PlanProgress:
             moved = self._moved(step.sectors)
             state.seen_moved |= moved
             if later is not None and not later.done and state.seen_moved and not moved:
-                state.done, state.how, state.seen_moved = False, "", False
+                state.done, state.how, state.seen_moved, state.entered = False, "", False, False
+                state.again += 1
+                last_time = "; the last time" if state.again == AGAIN_AT_MOST else ""
                 self.notes.append(f"plan step {state.index + 1} again: its sectors went back before"
-                                  f" step {later.index + 1} was done")
+                                  f" step {later.index + 1} was done{last_time}")
 
     def _done_how(self, step: Step, last, now, keys_held, pressed_line) -> str:
         if step.kind == "key":

@@ -7,7 +7,9 @@ of them is tried first, so the pilot uncovers the way there before sweeping else
 The path found is kept as a fixed route while the pilot follows it, the cell stays unvisited and
 its patience lasts, so a far target costs one search, not one per decision. When no unvisited cell
 is reachable a new lap begins, unless the pilot's start cell reaches so little of the level that
-it must be a misplaced start (a cell on the wrong side of a ledge edge).
+it must be a misplaced start (a cell on the wrong side of a ledge edge), or the caller says a lap
+may not begin yet: no second lap of covered ground while unvisited cells may still be reachable
+(the navigator forgets the cells it learned blocked first, and asks again).
 """
 
 from __future__ import annotations
@@ -35,9 +37,10 @@ class Explorer:
         self._current = None
 
     def choose(self, start: int, keys: int, decision: int,
-               toward: tuple[tuple[tuple[float, float], str], ...] = ()) -> Choice | None:
+               toward: tuple[tuple[tuple[float, float], str], ...] = (), lap_allowed: bool = True) -> Choice | None:
         """The exploration target: the kept one, else the nearest unvisited cell near a wanted
-        place of `toward` ((point, words), in order of want), else the nearest unvisited cell."""
+        place of `toward` ((point, words), in order of want), else the nearest unvisited cell;
+        with none, a new coverage lap's nearest cell when `lap_allowed`, else None."""
         kept = self._keep(start, keys, decision)
         if kept is not None:
             return kept
@@ -53,7 +56,7 @@ class Explorer:
             found = self.router.nearest(start, self.coverage.unvisited(open_cells), keys)
             if found is not None:
                 return self._take(found, start, keys, decision, "the nearest unvisited area")
-            if attempt == 0 and self.router.last_reached >= POCKET_CELLS:
+            if attempt == 0 and lap_allowed and self.router.last_reached >= POCKET_CELLS:
                 here = self.grid.unflat(start)
                 self.coverage.new_lap(here.ix, here.iy)
             else:

@@ -334,8 +334,11 @@ class Navigator:
         # Exploring goes first toward the plan's steps that cannot be routed to yet.
         self._toward = [(t.key, t.label) for t in self._steps if ("toward", t.key) not in aside]
         toward = tuple((tuple(t.point), t.label) for t in self._steps if ("toward", t.key) not in aside)
+        # No second lap while learned blocks may hide unvisited cells: none is found, the plan
+        # forgets the blocks and asks again (then a lap may begin).
+        lap_allowed = not self.grid.learned.any()
         return choose(self.router, start, keys, pickups, exits, needed,
-                      lambda: self.explorer.choose(start, keys, self.decision, toward), self._steps)
+                      lambda: self.explorer.choose(start, keys, self.decision, toward, lap_allowed), self._steps)
 
     def _plan_along(self, choice: Choice, start: int, x, y, angle, keys, notes, given_up) -> Plan:
         source = self.source
