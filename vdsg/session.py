@@ -110,6 +110,17 @@ def timeout_bounds(engine: str) -> tuple[float, float]:
     return engine_units(engine).seconds_per_decision, TIMEOUT_MAX_S
 
 
+def explored_share(header: dict, poses: list[tuple[float, float]]) -> float | None:
+    """The explored share of the reachable area for a record's header and its decisions' poses,
+    where the engine's lane can tell (DOOM maps); None elsewhere."""
+    engine = header.get("engine") or {}
+    if engine.get("engine") != "doom" or not engine.get("map") or not engine.get("iwad"):
+        return None
+    from vdsg.doom.explored import explored_share as doom_explored_share
+
+    return doom_explored_share(engine, poses)
+
+
 ENGINE_TITLES = {"doom": "DOOM", "wolf": "Wolfenstein 3D", "fake": "the fake engine"}
 
 

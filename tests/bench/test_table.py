@@ -146,3 +146,19 @@ def test_several_maps_name_the_map_of_each_failed_episode():
 
 def test_one_map_has_neither_a_map_column_nor_by_map():
     assert "by_map" not in summarise(rows()) and not format_table(rows()).startswith("map")
+
+
+def test_the_survey_columns_and_line_appear_when_rows_have_them():
+    from dataclasses import replace
+
+    plain = format_table(rows())
+    assert "idle" not in plain.splitlines()[0] and "longest run" not in format_summary(summarise(rows()))
+    surveyed = [replace(r, longest_idle=i * 10, explored=0.05 * i) for i, r in enumerate(rows()[:5])] + rows()[5:]
+    table = format_table(surveyed)
+    header = table.splitlines()[0].split()
+    assert header.index("idle") > header.index("target") and header.index("explored") == header.index("idle") + 1
+    assert "20%" in table and "—" in table.splitlines()[-1]  # the failed row has no survey
+    summary = summarise(surveyed)
+    assert summary["longest_idle"] == 40 and summary["median_explored"] == 0.1
+    assert ("longest run of decisions with no button pressed: 40; explored share of the reachable area: median 10%"
+            in format_summary(summary))

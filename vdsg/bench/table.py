@@ -62,6 +62,8 @@ class Row:
     wall_s: float | None = None
     map: str | None = None  # set when the bench plays several maps
     episode_return: float | None = None  # the scenario's own reward over the episode, where it counts one
+    longest_idle: int | None = None  # decisions in a row with no button pressed (vdsg/bench/survey.py)
+    explored: float | None = None  # the explored share of the reachable area, 0..1, where the engine tells
 
     @property
     def cleared(self) -> bool:
@@ -163,6 +165,8 @@ def _summary(rows: Sequence[Row], requested: int | None = None, name_maps: bool 
         "deaths_by_source": dict(deaths.most_common()),
         "damage_taken_by_source": {k: round(v, 1) for k, v in damage.most_common()},
         "return": return_statistics([r.episode_return for r in rows]),
+        "longest_idle": max((r.longest_idle for r in rows if r.longest_idle is not None), default=None),
+        "median_explored": _median(r.explored for r in rows if r.explored is not None),
         "audited": len(audited),
         "audit_failed_seeds": [_failed(r, name_maps) for r in sorted(audited, key=_order) if not r.audit_passed],
         "engine_failed_seeds": [_failed(r, name_maps) for r in sorted(rows, key=_order) if r.outcome == ENGINE_FAILED],
@@ -189,7 +193,8 @@ def _median(values) -> float | None:
 
 COLUMNS = ("seed", "outcome", "game s", "kills (map)", "dealt", "taken", "on target", "audit", "cause of death / error")
 RETURN_COLUMN = "return"
-RIGHT = {"seed", "game s", "kills (map)", "dealt", "taken", "on target", RETURN_COLUMN}
+SURVEY_COLUMNS = ("idle", "explored")  # shown when any row has them: the longest idle run, the explored share
+RIGHT = {"seed", "game s", "kills (map)", "dealt", "taken", "on target", RETURN_COLUMN, *SURVEY_COLUMNS}
 
 
 def format_table(rows: Sequence[Row]) -> str:
@@ -197,11 +202,15 @@ def format_table(rows: Sequence[Row]) -> str:
     under a header; columns sized to their contents."""
     several = bool(_maps(rows))
     returns = any(r.episode_return is not None for r in rows)
-    columns = (("map",) if several else ()) + COLUMNS[:3] + ((RETURN_COLUMN,) if returns else ()) + COLUMNS[3:]
+    surveyed = any(r.longest_idle is not None for r in rows)
+    columns = ((("map",) if several else ()) + COLUMNS[:3] + ((RETURN_COLUMN,) if returns else ()) + COLUMNS[3:7]
+               + (SURVEY_COLUMNS if surveyed else ()) + COLUMNS[7:])
 
     def line(r: Row) -> tuple[str, ...]:
         cells = _cells(r)
-        return ((r.map or "",) if several else ()) + cells[:3] + ((_number(r.episode_return, 2),) if returns else ()) + cells[3:]
+        survey = (_number(r.longest_idle), _share(r.explored)) if surveyed else ()
+        return (((r.map or "",) if several else ()) + cells[:3] + ((_number(r.episode_return, 2),) if returns else ())
+                + cells[3:7] + survey + cells[7:])
 
     cells = [columns] + [line(r) for r in sorted(rows, key=_order)]
     widths = [max(len(line[i]) for line in cells) for i in range(len(columns))]
@@ -222,6 +231,10 @@ def _cells(r: Row) -> tuple[str, ...]:
 
 def _number(value: float | None, digits: int = 0) -> str:
     return "—" if value is None else f"{value:.{digits}f}"
+
+
+def _share(value: float | None) -> str:
+    return "—" if value is None else f"{100 * value:.0f}%"
 
 
 def _audit_cell(r: Row) -> str:
@@ -254,6 +267,10 @@ def format_summary(summary: Mapping[str, Any]) -> str:
     if ret:
         lines.append(f"return (the scenario's reward): mean {ret['mean']:.2f}, sd {ret['sd']:.2f} "
                      f"(± {ret['sem']:.2f} s.e.) over {ret['n']} episodes, range {ret['min']:g} to {ret['max']:g}")
+    if summary.get("longest_idle") is not None:
+        explored = summary.get("median_explored")
+        lines.append(f"longest run of decisions with no button pressed: {summary['longest_idle']}"
+                     + ("" if explored is None else f"; explored share of the reachable area: median {100 * explored:.0f}%"))
     deaths = summary["deaths_by_source"]
     lines.append("deaths by attributed source: " + (", ".join(f"{s} {c}" for s, c in deaths.items()) or "none"))
     taken = summary["damage_taken_by_source"]

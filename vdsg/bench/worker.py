@@ -22,6 +22,7 @@ from pathlib import Path
 from typing import Any, Callable, Iterator
 
 from vdsg.audit import audit
+from vdsg.bench.survey import survey
 from vdsg.bench.table import Row, failed_row, row_from_summary
 from vdsg.console import Console
 from vdsg.engines.base import Outcome
@@ -135,8 +136,22 @@ def run_episode(play: Player, episode: Episode) -> Row | None:
                 row = failed_row(episode.seed, one_line(exc), map=episode.map)
     except _Terminated:
         os._exit(TERMINATED_EXIT)  # the engine is closed; the pool that sent SIGTERM reads no result
-    return audit_row(replace(row, wall_s=round(time.perf_counter() - started, 2)), episode.record_path,
-                     sign_key=episode.sign_key)
+    row = audit_row(replace(row, wall_s=round(time.perf_counter() - started, 2)), episode.record_path,
+                    sign_key=episode.sign_key)
+    return surveyed_row(row)
+
+
+def surveyed_row(row: Row) -> Row:
+    """The row with its record's survey (the longest idle run, the explored share); a record that
+    cannot be surveyed (none, or its map no longer readable) leaves the row as it was."""
+    if row.record is None or not Path(row.record).exists():
+        return row
+    try:
+        found = survey(row.record)
+    except (OSError, VdsgError):
+        return row
+    return replace(row, longest_idle=found.longest_idle,
+                   explored=None if found.explored is None else round(found.explored, 4))
 
 
 def audit_row(row: Row, record_path: str, sign_key: str | None = None) -> Row:
