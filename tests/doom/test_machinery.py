@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 from vdsg.doom.levelplan import LevelPlanner, precheck
-from tests.navigator.synthetic import Room, Special, build_map
+from vdsg.doom.machinery import Machinery
+from vdsg.doom.wad import LINE_IMPASSABLE, LINE_TWO_SIDED, DoomMap, Linedef, Sector, Thing
+from tests.navigator.synthetic import ALL_SKILLS, Room, Special, build_map
 
 EXIT_SWITCH = 11
 
@@ -138,3 +140,42 @@ def test_a_map_with_no_exit_line_ends_when_its_bosses_die():
     plan = _plan(rooms, [], things=((16, 400, 400),))  # a Cyberdemon
     assert plan.reachable and [s.kind for s in plan.steps] == ["kill"]
     assert "kill the Cyberdemon" in plan.sentence()
+
+
+def _vertex_on_a_cell_row():
+    """A room cut by a diagonal from a vertex on its west wall at y = 200 (a row of cell centres:
+    16-unit cells centred at 8 + 16k): below it the floor at 0, above it a ledge at 64. The
+    diagonal comes first in the WAD, the west wall's upper piece after it; the exit switch is on
+    the east wall, north of the row, on the low floor."""
+    low, ledge = 0, 1
+    walls = [((0, 200), (512, 456), LINE_TWO_SIDED, 0, low, ledge),
+             ((512, 0), (0, 0), LINE_IMPASSABLE, 0, low, None),
+             ((512, 456), (512, 340), LINE_IMPASSABLE, 0, low, None),
+             ((512, 340), (512, 300), LINE_IMPASSABLE, EXIT_SWITCH, low, None),
+             ((512, 300), (512, 0), LINE_IMPASSABLE, 0, low, None),
+             ((0, 0), (0, 200), LINE_IMPASSABLE, 0, low, None),
+             ((0, 200), (0, 512), LINE_IMPASSABLE, 0, ledge, None),
+             ((0, 512), (512, 512), LINE_IMPASSABLE, 0, ledge, None),
+             ((512, 512), (512, 456), LINE_IMPASSABLE, 0, ledge, None)]
+    lines = tuple(Linedef(i, v1, v2, flags, special, 0, front, back)
+                  for i, (v1, v2, flags, special, front, back) in enumerate(walls))
+    vertices = tuple(sorted({ln.v1 for ln in lines} | {ln.v2 for ln in lines}))
+    sectors = (Sector(low, 0.0, 128.0, 0, 0), Sector(ledge, 64.0, 192.0, 0, 0))
+    return DoomMap("MAP01", "<synthetic>", vertices, lines, sectors,
+                   (Thing(0, 1, 256.0, 64.0, 90.0, ALL_SKILLS),))
+
+
+def test_a_row_through_a_shared_vertex_takes_the_sector_just_above_it():
+    # At y = 200 the diagonal and the wall's upper piece both cross at x = 0; just above the row
+    # the diagonal lies east of the wall, so the row east of the vertex is the low floor, not the
+    # ledge (read the other way, a wall of 64-unit steps would cut the room in two).
+    doom_map = _vertex_on_a_cell_row()
+    planner = LevelPlanner(doom_map)
+    grid = planner.regions.doom_grid
+    row = grid.centre_sector[grid.grid.cell_of(256.0, 200.0).iy]
+    xs = grid.grid.centres_x()
+    assert set(row[(xs > 0) & (xs < 512)]) == {0}
+    assert Machinery(doom_map).sector_at(256.0, 200.0) == 0
+    assert Machinery(doom_map).sector_at(256.0, 400.0) == 1
+    plan = planner.plan()
+    assert plan.reachable and not plan.relaxed and [s.kind for s in plan.steps] == ["exit"]

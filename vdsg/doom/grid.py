@@ -109,19 +109,7 @@ class DoomGrid:
         return out
 
     def _sectors_on_row(self, xs: np.ndarray, y: float) -> np.ndarray:
-        idx, x_cross, upward = scanline_crossings(self.segments, y)
-        result = np.full(xs.shape, -1, dtype=np.int32)
-        if idx.size == 0:
-            return result
-        order = np.argsort(x_cross, kind="stable")
-        idx, x_cross, upward = idx[order], x_cross[order], upward[order]
-        # The sector just east of each crossing: the front (right-hand) side of an upward line.
-        east = np.array([_side_sector(self.map.linedefs[i], up) for i, up in zip(idx, upward)],
-                        dtype=np.int32)
-        where = np.searchsorted(x_cross, xs, side="right") - 1
-        has = where >= 0
-        result[has] = east[where[has]]
-        return result
+        return sectors_on_row(self.map, self.segments, xs, y)
 
     def sector_at(self, x: float, y: float) -> int | None:
         """The sector containing a world point, or None outside the map."""
@@ -366,6 +354,32 @@ class DoomGrid:
         lo = np.searchsorted(self.inc_cell, flat, side="left")
         hi = np.searchsorted(self.inc_cell, flat, side="right")
         return self.inc_sector[lo:hi]
+
+
+def sectors_on_row(doom_map: DoomMap, segments: np.ndarray, xs: np.ndarray, y: float) -> np.ndarray:
+    """The sector containing each point (x, y) of one row (-1 outside the map): the side facing it
+    of the nearest line crossed to its west.
+
+    The crossings are half-open in y, so the row is read as lying just above `y`; where several
+    lines cross at one x (the row passes through a vertex they share) they are ordered as they lie
+    just above it, by how far each runs east per unit of height. Ordering such ties any other way
+    gives a whole row east of the vertex the sector of whichever line comes last in the WAD.
+    """
+    idx, x_cross, upward = scanline_crossings(segments, y)
+    result = np.full(xs.shape, -1, dtype=np.int32)
+    if idx.size == 0:
+        return result
+    seg = segments[idx]
+    run = (seg[:, 2] - seg[:, 0]) / (seg[:, 3] - seg[:, 1])  # never 0/0: a crossing line is not level
+    order = np.lexsort((run, x_cross))
+    idx, x_cross, upward = idx[order], x_cross[order], upward[order]
+    # The sector just east of each crossing: the front (right-hand) side of an upward line.
+    east = np.array([_side_sector(doom_map.linedefs[i], up) for i, up in zip(idx, upward)],
+                    dtype=np.int32)
+    where = np.searchsorted(x_cross, xs, side="right") - 1
+    has = where >= 0
+    result[has] = east[where[has]]
+    return result
 
 
 def _side_sector(line, upward: bool) -> int:

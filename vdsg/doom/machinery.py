@@ -28,7 +28,7 @@ import numpy as np
 from vdsg.doom import specials as sp
 from vdsg.doom.specials import KEY_THINGS, TELEPORT_DESTINATION, Special
 from vdsg.doom.wad import DoomMap, Linedef
-from vdsg.navigator.geometry import scanline_crossings
+from vdsg.doom.grid import sectors_on_row
 
 BOSS_TAGS = (666, 667)
 BOSS_DEATH = Special(0, "kill", False, sp.TAGGED, sp.FLOOR, "LNF")
@@ -337,14 +337,9 @@ class Machinery:
     # ----- queries -----------------------------------------------------------------------------
 
     def sector_at(self, x: float, y: float) -> int | None:
-        """The sector containing a point (the side facing it of the nearest line to its west)."""
-        idx, xs, upward = scanline_crossings(self.segments, float(y))
-        west = xs <= x
-        if not west.any():
-            return None
-        best = int(np.flatnonzero(west)[np.argmax(xs[west])])
-        line = self.map.linedefs[int(idx[best])]
-        return line.front if upward[best] else line.back
+        """The sector containing a point (see `grid.sectors_on_row`)."""
+        sector = int(sectors_on_row(self.map, self.segments, np.array([float(x)]), float(y))[0])
+        return None if sector < 0 else sector
 
     def _sectors_near(self, x: float, y: float) -> list[int]:
         out = []
