@@ -179,3 +179,43 @@ def test_a_row_through_a_shared_vertex_takes_the_sector_just_above_it():
     assert Machinery(doom_map).sector_at(256.0, 400.0) == 1
     plan = planner.plan()
     assert plan.reachable and not plan.relaxed and [s.kind for s in plan.steps] == ["exit"]
+
+
+def test_a_lift_goes_down_to_a_neighbour_that_a_line_lowered_first():
+    # The pilot starts in a pit (-112) with two switches: one lowers the floor beside the lift
+    # into the pit (8 → -112), the other calls the lift (up at 40). At the map's start heights
+    # the lift's low end is 8, out of reach from the pit; the engine reckons it when called, so
+    # with the floor beside it lowered first it comes down to -112 and carries the pilot up.
+    rooms = [Room(0, 0, 256, 256, floor=-112), Room(256, 0, 384, 256, floor=8, tag=1),
+             Room(384, 64, 448, 192, floor=40, tag=2), Room(448, 0, 704, 256, floor=40)]
+    specials = [Special(0, 32, 0, 96, 23, tag=1, front=0), Special(0, 160, 0, 224, 62, tag=2, front=0),
+                Special(704, 112, 704, 144, EXIT_SWITCH, front=3)]
+    doom_map = build_map(rooms, tuple(specials), start=(128, 128))
+    machinery = Machinery(doom_map)
+    lift = next(m for m in machinery.mechanisms.values() if m.special.number == 62)
+    assert min(f for f, _ in lift.heights[2]) == 8.0  # reckoned at the start
+    assert machinery.lift_low_ends(lift.line, {1: {8.0}}) == {}
+    assert machinery.lift_low_ends(lift.line, {1: {-112.0}}) == {2: {(-112.0, 128.0)}}
+    plan = LevelPlanner(doom_map).plan()
+    assert plan.reachable and [s.kind for s in plan.steps] == ["switch", "switch", "exit"]
+    assert {plan.steps[0].sectors, plan.steps[1].sectors} == {(1,), (2,)}
+
+
+def test_a_gate_joins_with_one_sector_moved_and_its_neighbour_at_its_start_height():
+    # A lift (up at 64) between a floor at 0 and a ledge at 64; a line can drop that floor into a
+    # pit (-128). Crossing needs the floor at its start height and the lift down: each moved
+    # sector's heights are tried in every combination, not only the same rank for all.
+    rooms = [Room(0, 0, 256, 256), Room(256, 0, 384, 256, tag=1),
+             Room(384, 64, 448, 192, floor=64, tag=2), Room(448, 0, 704, 256, floor=64),
+             Room(256, 256, 384, 320, floor=-128)]
+    specials = [Special(0, 32, 0, 96, 23, tag=1, front=0), Special(0, 160, 0, 224, 62, tag=2, front=0),
+                Special(704, 112, 704, 144, EXIT_SWITCH, front=3)]
+    planner = LevelPlanner(build_map(rooms, tuple(specials), start=(128, 128)))
+    regions, machinery = planner.regions, planner.machinery
+    both = {s: states for m in machinery.mechanisms.values() for s, states in m.heights.items()}
+    assert both[1] == ((-128.0, 128.0),) and (0.0, 128.0) in both[2]
+    start = regions.place_of(regions.nearest_free(128, 128)[0])[1]
+    ledge = regions.place_of(regions.nearest_free(576, 128)[0])[1]
+    gate = next(g for g in regions.gates if 2 in g.sectors)
+    links, _ = regions.gate_links(gate, both)
+    assert ledge in links[start]

@@ -206,6 +206,10 @@ class LevelPlanner:
         for sector in self.machinery.stacks:  # fixed-amount raises add up
             if sector in avail:
                 avail[sector].update(self.machinery.stacked_heights(sector, fired))
+        floors = {sector: {f for f, _ in states} for sector, states in avail.items()}
+        for line in fired:  # a lift goes down to a neighbour lowered before it is called
+            for sector, states in self.machinery.lift_low_ends(line, floors).items():
+                avail[sector].update(states)
         return {s: tuple(sorted(v)) for s, v in avail.items()}
 
     def _effective(self, fired: frozenset[int]) -> frozenset[int]:
@@ -300,6 +304,7 @@ class LevelPlanner:
         done: list[tuple[_Action, int, int]] = []  # (action, cell, region) in the order done
         adders: dict[int, tuple[int, ...]] = {r: () for r in start}  # region → actions that let it in
         parent: dict[int, int | None] = {r: None for r in start}
+        entered: dict[int, tuple[frozenset[int], frozenset[int]]] = {}  # region → (origins, fired) then
         key_by: dict[str, int] = {}
         used: set[int] = set()
         rounds = 0
@@ -310,12 +315,13 @@ class LevelPlanner:
             for r in reach:
                 if r not in adders:
                     adders[r], parent[r] = last, tree.get(r)
+                    entered[r] = (frozenset(origins), frozenset(fired))
             for i, action in enumerate(self.actions):
                 if action.mech is not None and action.mech.is_exit and action.mech.line in exit_lines:
                     where = self._doable(action, reach, gate_cells)
                     if where is not None:
                         return self._extract(done + [(action, *where)], adders, parent, key_by, tree,
-                                             rounds)
+                                             rounds, entered)
             progressed = False
             for i, action in enumerate(self.actions):
                 if i in used or action.kind not in ("key", "teleport"):
@@ -390,10 +396,15 @@ class LevelPlanner:
         cell, region = where
         return region if region >= 0 else tree.get(("cell", cell))
 
-    def _extract(self, done, adders, parent, key_by, tree, rounds) -> Plan:
-        """The actions the last one (the exit) depends on, in the order they were done."""
+    def _extract(self, done, adders, parent, key_by, tree, rounds, entered) -> Plan:
+        """The actions the last one (the exit) depends on, in the order they were done: the
+        actions that let the pilot into each region on the way, the keys their locks need, and
+        the lines fired earlier that the way into such a region still needs (a lift that comes
+        down only to a floor another line lowered first)."""
         needed: set[int] = set()
         stack = [len(done) - 1]
+        fired_by = {action.mech.line: i for i, (action, _, _) in enumerate(done)
+                    if action.mech is not None and action.mech.heights}
         while stack:
             index = stack.pop()
             if index in needed:
@@ -407,9 +418,27 @@ class LevelPlanner:
             while region is not None and region not in seen:
                 seen.add(region)
                 stack.extend(adders.get(region, ()))
+                stack.extend(fired_by[line] for line in self._still_needed(region, entered, adders, done))
                 region = parent.get(region)
         steps = [self._step(*done[i]) for i in sorted(needed)]
         return Plan(True, False, steps, searched=rounds)
+
+    def _still_needed(self, region, entered, adders, done) -> list[int]:
+        """The lines fired before `region` was first reached, other than the ones that let it in,
+        without which it is not reached: only lines moving a sector of a gate beside it."""
+        if region not in entered:
+            return []
+        origins, fired = entered[region]
+        letting_in = {done[i][0].mech.line for i in adders.get(region, ()) if done[i][0].mech is not None}
+        beside = {s for g in self._gates_of_region().get(region, ()) for s in self.regions.gates[g].sectors}
+        out = []
+        for line in sorted(self._effective(fired) - letting_in):
+            if not beside & set(self.machinery.mechanisms[line].heights):
+                continue
+            reach, _, _ = self._reach_tree(origins, fired - {line})
+            if region not in reach:
+                out.append(line)
+        return out
 
     def _reach_tree(self, pos: frozenset[int], fired: frozenset[int]):
         key = (pos, self._effective(fired))

@@ -144,6 +144,23 @@ class Machinery:
             self.stacks[sector] = [(frozenset(m.line for m in group), float(group[0].special.motion[1:]),
                                     group[0].special.repeatable) for group in triggers]
 
+    def lift_low_ends(self, line: int, floors: dict[int, set[float]]) -> dict[int, set[tuple[float, float]]]:
+        """The low ends a lift fired by `line` can reach when its neighbours' floors can be at
+        `floors` (per sector, the heights other fired lines send it to): the engine reckons LNF
+        when the lift is called, so a floor beside it lowered first (one that drops into a pit)
+        takes the lift down with it. Only heights below the low end reckoned at the start."""
+        mech = self.mechanisms[line]
+        if mech.special.action not in (sp.LIFT, sp.PLATFORM):
+            return {}
+        out: dict[int, set[tuple[float, float]]] = {}
+        for sector, states in mech.heights.items():
+            low = min(f for f, _ in states)
+            lower = {f for n in self.neighbours[sector] if n not in mech.heights
+                     for f in floors.get(n, ()) if f < low}
+            if lower:
+                out[sector] = {(f, float(self.ceilings[sector])) for f in lower}
+        return out
+
     def stacked_heights(self, sector: int, fired: frozenset[int]) -> tuple[tuple[float, float], ...]:
         """The heights a floor in `stacks` can reach once the lines `fired` have fired: every sum
         of their steps (a repeatable trigger's any number of times), up to its ceiling."""

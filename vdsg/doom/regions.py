@@ -12,6 +12,7 @@ so a ride is a move onto the low lift and off the high one).
 
 from __future__ import annotations
 
+import itertools
 from collections import deque
 from dataclasses import dataclass
 
@@ -168,37 +169,43 @@ class Regions:
         local = np.concatenate([gate.cells, *gate.border.values()]) if gate.border else gate.cells
         local = np.unique(local)
         index = {int(c): i for i, c in enumerate(local)}
-        incidence = [dg.sectors_of(int(c)) for c in local]
-        options = {s: [(float(m.floors[s]), float(m.ceilings[s])), *available.get(s, ())]
+        options = {s: tuple(dict.fromkeys([(float(m.floors[s]), float(m.ceilings[s])),
+                                           *available.get(s, ())]))
                    for s in gate.sectors}
-        configs = max(len(v) for v in options.values()) if options else 1
-        floors0, ceilings0 = m.floors.copy(), m.ceilings.copy()
+        # Per cell: the highest floor and lowest ceiling of the sectors it touches that no line
+        # moves, and the moved sectors it touches (whose heights the move's test tries in turn).
+        static_floor = np.full(local.size, -np.inf)
+        static_ceiling = np.full(local.size, np.inf)
+        moving: list[tuple[int, ...]] = []
+        for i, c in enumerate(local):
+            touched = [int(t) for t in dg.sectors_of(int(c))]
+            fixed = [t for t in touched if t not in options]
+            if fixed:
+                static_floor[i] = float(m.floors[fixed].max())
+                static_ceiling[i] = float(m.ceilings[fixed].min())
+            elif not touched:
+                static_floor[i] = np.nan  # touches no sector: never walkable
+            moving.append(tuple(t for t in touched if t in options))
         moves: set[tuple[int, int]] = set()
-        for k in range(configs):
-            floors, ceilings = floors0.copy(), ceilings0.copy()
-            for s, opts in options.items():
-                floors[s], ceilings[s] = opts[min(k, len(opts) - 1)]
-            cf = np.array([floors[i].max() if len(i) else -np.inf for i in incidence])
-            cc = np.array([ceilings[i].min() if len(i) else np.inf for i in incidence])
-            for a, c in enumerate(local):
-                if not self.gate_cell[c] and not any(self.gate_cell[self._dest[d, c]] for d in range(8)):
+        for a, c in enumerate(local):
+            if not self.gate_cell[c] and not any(self.gate_cell[self._dest[d, c]] for d in range(8)):
+                continue
+            for d, (dx, dy) in enumerate(DIRECTIONS):
+                if not self._valid[d, c]:
                     continue
-                for d, (dx, dy) in enumerate(DIRECTIONS):
-                    if not self._valid[d, c]:
+                n = int(self._dest[d, c])
+                b = index.get(n)
+                if b is None or not self.free[n]:
+                    continue
+                if not (self.gate_cell[c] or self.gate_cell[n]):
+                    continue
+                sides: tuple[int, ...] = ()
+                if dx and dy:
+                    side_cells = (int(c + dx), int(c + dy * self.grid.nx))
+                    if not all(s in index and self.free[s] for s in side_cells):
                         continue
-                    n = int(self._dest[d, c])
-                    b = index.get(n)
-                    if b is None or not self.free[n]:
-                        continue
-                    if not (self.gate_cell[c] or self.gate_cell[n]):
-                        continue
-                    if not self._fits(cf, cc, a, b):
-                        continue
-                    if dx and dy:
-                        sides = (int(c + dx), int(c + dy * self.grid.nx))
-                        if not all(s in index and self.free[s] and self._fits(cf, cc, a, index[s])
-                                   for s in sides):
-                            continue
+                    sides = tuple(index[s] for s in side_cells)
+                if self._fits_some_heights(a, b, sides, static_floor, static_ceiling, moving, options):
                     moves.add((int(c), n))
         out_of: dict[int, list[int]] = {}
         for a, b in moves:
@@ -220,6 +227,23 @@ class Regions:
                              if self.region_of[c] >= 0 and self.region_of[c] != region}
             cells_reached[region] = {c for c in seen if self.gate_cell[c]}
         return links, cells_reached
+
+    def _fits_some_heights(self, a, b, sides, static_floor, static_ceiling, moving, options) -> bool:
+        """Whether the move a→b (and, for a diagonal, a→each side cell) fits with each moved sector
+        the cells touch at one of its available heights: every combination of those sectors'
+        heights is tried (one height per sector, shared by the cells that touch it), so a lift
+        low beside a floor still at its start height counts, whichever order they moved in."""
+        cells = (a, b, *sides)
+        sectors = sorted({s for i in cells for s in moving[i]})
+        for combo in itertools.product(*(options[s] for s in sectors)):
+            at = dict(zip(sectors, combo))
+            floors, ceilings = {}, {}
+            for i in cells:
+                floors[i] = max([static_floor[i], *(at[s][0] for s in moving[i])])
+                ceilings[i] = min([static_ceiling[i], *(at[s][1] for s in moving[i])])
+            if all(self._fits(floors, ceilings, a, other) for other in (b, *sides)):
+                return True
+        return False
 
     def _fits(self, floors, ceilings, a, b) -> bool:
         body = self.body
