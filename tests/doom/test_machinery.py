@@ -120,7 +120,29 @@ def test_a_strip_two_radii_wide_between_higher_floors_is_bridged():
     assert planner.regions.doom_grid.touch_edge
     wider = [rooms[0], Room(264, 0, 328, 256, floor=-24), Room(328, 0, 584, 256, floor=8)]
     too_wide = build_map(wider, (Special(584, 112, 584, 144, EXIT_SWITCH, front=2),), start=(64, 64))
-    assert not precheck(too_wide)[0].reachable
+    plan = precheck(too_wide)[0]  # 64 wide: no grid bridges it, a running jump does
+    assert plan.reachable and plan.unroutable and "running jump" in plan.sentence()
+
+
+def _trench(width: float, far_floor: float = 64.0):
+    """A ledge at 64, a trench at 0 `width` units wide, a far ledge with the exit switch."""
+    rooms = [Room(0, 0, 384, 256, floor=64, ceiling=256), Room(384, 0, 384 + width, 256, ceiling=256),
+             Room(384 + width, 0, 640 + width, 256, floor=far_floor, ceiling=256)]
+    exit_switch = Special(640 + width, 112, 640 + width, 144, EXIT_SWITCH, front=2)
+    return build_map(rooms, (exit_switch,), start=(64, 128))
+
+
+def test_a_running_jump_crosses_a_trench_no_stair_climbs_out_of():
+    # The engine's fall (2, 3, 4 ... units a tic) and a run-up of 320 units: the box crosses some
+    # 90 units of open gap before it has fallen 24, so a 112-wide trench is crossed, a 160-wide not.
+    assert not LevelPlanner(_trench(112)).plan().reachable  # no jump on the plain grid
+    plan, planner = precheck(_trench(112))
+    assert plan.reachable and not plan.relaxed and [s.kind for s in plan.steps] == ["exit"]
+    assert len(plan.unroutable) == 1 and plan.unroutable[0].startswith("a running jump from (392, ")
+    jump = next(iter(planner.regions.jump_links.values()))
+    assert jump.run_up[0] < 100 and jump.landing_point[0] > 384 + 112 - 16  # on the far ledge
+    assert not precheck(_trench(160))[0].reachable
+    assert not precheck(_trench(112, far_floor=96))[0].reachable  # 32 above the takeoff: too high
 
 
 def test_two_switches_raising_one_floor_by_a_fixed_amount_add_up():

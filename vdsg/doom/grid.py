@@ -38,6 +38,14 @@ DOOM_RADIUS = 16.0
 DOOM_CLIMB = 24.0
 DOOM_HEIGHT = 56.0
 DOOM_UNITS_PER_METRE = 32.0
+# How the engine moves a running player, per tic (p_user.c, p_mobj.c): the run's thrust
+# (forwardmove 50 × 2048 / 65536), the friction on the ground (0xE800 / 0x10000; none in the air),
+# the longest move tried in one piece (MAXMOVE 30: above half of it a move is tried in two
+# halves) and the gravity (1 unit per tic each tic; the first tic off the ground falls 2).
+DOOM_RUN_THRUST = 50 * 2048 / 65536
+DOOM_FRICTION = 0xE800 / 0x10000
+DOOM_MAX_MOVE = 30.0
+DOOM_GRAVITY = 1.0
 # An item is taken when the player's box overlaps the item's (radius 20 for DOOM's pickups): a
 # centre within 24 per axis overlaps from anywhere in a 16-unit cell (24 + 8 < 16 + 20).
 DOOM_ITEM_RADIUS = 20.0

@@ -30,7 +30,7 @@ import numpy as np
 
 from vdsg.doom import specials as sp
 from vdsg.doom.doors import USE_MARGIN, stand_place
-from vdsg.doom.grid import doom_body
+from vdsg.doom.grid import DOOM_FRICTION, DOOM_RUN_THRUST, doom_body
 from vdsg.doom.machinery import Machinery, Mechanism
 from vdsg.doom.regions import Regions
 from vdsg.doom.wad import DoomMap
@@ -73,6 +73,8 @@ class Plan:
     # True when the exit was reached only on the relaxed grid (see `precheck`): some passage on
     # the way is narrower than the grid resolves at the body's full radius.
     relaxed: bool = False
+    # Moves on the way the navigator's grid has no edge for (running jumps across a gap), in words.
+    unroutable: list[str] = field(default_factory=list)
 
     @property
     def keys_needed(self) -> list[str]:
@@ -81,7 +83,11 @@ class Plan:
     def sentence(self) -> str:
         if not self.reachable:
             return f"no way to the exit: {self.missing}"
-        return "to the exit: " + " → ".join(s.words for s in self.steps)
+        words = "to the exit: " + " → ".join(s.words for s in self.steps)
+        if self.unroutable:
+            words += ("; on the way, " + "; ".join(self.unroutable)
+                      + " (the navigator's grid has no such move)")
+        return words
 
 
 @dataclass(frozen=True)
@@ -98,9 +104,10 @@ class _Action:
 class LevelPlanner:
     """Regions and machinery of one map, and the search over them."""
 
-    def __init__(self, doom_map: DoomMap, skill: int = 3, body=None, touch_edge: bool = False):
+    def __init__(self, doom_map: DoomMap, skill: int = 3, body=None, touch_edge: bool = False,
+                 jumps: bool = False):
         self.machinery = Machinery(doom_map, skill)
-        self.regions = Regions(self.machinery, skill, body, touch_edge)
+        self.regions = Regions(self.machinery, skill, body, touch_edge, jumps)
         self.map = doom_map
         start = doom_map.spawn_start()  # player 1, or a deathmatch-only map's first start
         self.start_point = (start.x, start.y)
@@ -224,9 +231,11 @@ class LevelPlanner:
         gate_cells: set[int] = set()
         tree: dict = {}
         touching = self._gates_of_region()
+        jumps_from = self._gate_jumps_by_cell()
         while queue:
             r = queue.popleft()
             nexts = set(self.regions.static_links[r])
+            jumped: dict[int, object] = {}
             for g in touching.get(r, ()):
                 links, cells = self.regions.gate_links(self.regions.gates[g], avail)
                 nexts |= links.get(r, set())
@@ -234,12 +243,28 @@ class LevelPlanner:
                     if c not in gate_cells:
                         gate_cells.add(c)
                         tree[("cell", c)] = r
+                    for jump in jumps_from.get(c, ()):  # a running jump off a moved floor
+                        if all(f in {h for h, _ in avail.get(s, ())} for s, f in jump.needs):
+                            landing = int(self.regions.region_of[jump.landing])
+                            nexts.add(landing)
+                            jumped.setdefault(landing, jump)
             for n in sorted(nexts):
                 if n not in seen:
                     seen.add(n)
                     tree[n] = r
+                    jump = jumped.get(n) if n not in self.regions.static_links[r] else None
+                    jump = jump or self.regions.jump_links.get((r, n))
+                    if jump is not None:
+                        tree[("jump", n)] = jump
                     queue.append(n)
         return frozenset(seen), frozenset(gate_cells), tree
+
+    def _gate_jumps_by_cell(self) -> dict[int, list]:
+        if not hasattr(self, "_jumps_by_cell"):
+            self._jumps_by_cell: dict[int, list] = {}
+            for jump in self.regions.gate_jumps:
+                self._jumps_by_cell.setdefault(jump.takeoff, []).append(jump)
+        return self._jumps_by_cell
 
     def _gates_of_region(self) -> dict[int, list[int]]:
         if not hasattr(self, "_touching"):
@@ -305,6 +330,7 @@ class LevelPlanner:
         adders: dict[int, tuple[int, ...]] = {r: () for r in start}  # region → actions that let it in
         parent: dict[int, int | None] = {r: None for r in start}
         entered: dict[int, tuple[frozenset[int], frozenset[int]]] = {}  # region → (origins, fired) then
+        jumped_into: dict[int, object] = {}  # region → the running jump it was first entered by
         key_by: dict[str, int] = {}
         used: set[int] = set()
         rounds = 0
@@ -316,12 +342,14 @@ class LevelPlanner:
                 if r not in adders:
                     adders[r], parent[r] = last, tree.get(r)
                     entered[r] = (frozenset(origins), frozenset(fired))
+                    if ("jump", r) in tree:
+                        jumped_into[r] = tree[("jump", r)]
             for i, action in enumerate(self.actions):
                 if action.mech is not None and action.mech.is_exit and action.mech.line in exit_lines:
                     where = self._doable(action, reach, gate_cells)
                     if where is not None:
                         return self._extract(done + [(action, *where)], adders, parent, key_by, tree,
-                                             rounds, entered)
+                                             rounds, entered, jumped_into)
             progressed = False
             for i, action in enumerate(self.actions):
                 if i in used or action.kind not in ("key", "teleport"):
@@ -396,12 +424,13 @@ class LevelPlanner:
         cell, region = where
         return region if region >= 0 else tree.get(("cell", cell))
 
-    def _extract(self, done, adders, parent, key_by, tree, rounds, entered) -> Plan:
+    def _extract(self, done, adders, parent, key_by, tree, rounds, entered, jumped_into) -> Plan:
         """The actions the last one (the exit) depends on, in the order they were done: the
         actions that let the pilot into each region on the way, the keys their locks need, and
         the lines fired earlier that the way into such a region still needs (a lift that comes
         down only to a floor another line lowered first)."""
         needed: set[int] = set()
+        jumps: dict[int, object] = {}
         stack = [len(done) - 1]
         fired_by = {action.mech.line: i for i, (action, _, _) in enumerate(done)
                     if action.mech is not None and action.mech.heights}
@@ -419,9 +448,12 @@ class LevelPlanner:
                 seen.add(region)
                 stack.extend(adders.get(region, ()))
                 stack.extend(fired_by[line] for line in self._still_needed(region, entered, adders, done))
+                if region in jumped_into:
+                    jumps.setdefault(region, jumped_into[region])
                 region = parent.get(region)
         steps = [self._step(*done[i]) for i in sorted(needed)]
-        return Plan(True, False, steps, searched=rounds)
+        unroutable = [f"{jump.words()} into {self.region_words(region)}" for region, jump in jumps.items()]
+        return Plan(True, False, steps, searched=rounds, unroutable=unroutable)
 
     def _still_needed(self, region, entered, adders, done) -> list[int]:
         """The lines fired before `region` was first reached, other than the ones that let it in,
@@ -618,18 +650,22 @@ def precheck(doom_map: DoomMap, skill: int = 3, body=None) -> tuple[Plan, LevelP
     """The plan on the grid at the body's full radius; when that finds no exit, on the relaxed grid,
     then on the full and the relaxed grids whose cells also touch the sectors exactly a radius
     away (a strip two radii wide between higher floors is bridged: see vdsg/doom/grid.py); a plan
-    found on any of those has `plan.relaxed` True. The planner that made the plan comes with it."""
+    found on any of those has `plan.relaxed` True. Last, the full grid and the most relaxed one
+    with running jumps across gaps (vdsg/doom/jumps.py): a plan that needs one names it in
+    `plan.unroutable`. The planner that made the plan comes with it."""
     planner = LevelPlanner(doom_map, skill, body)
     plan = planner.plan()
     if plan.reachable:
         return plan, planner
     searched = plan.searched
-    for wide_body, touch_edge in ((relaxed_body(body), False), (body, True), (relaxed_body(body), True)):
-        wide = LevelPlanner(doom_map, skill, wide_body, touch_edge)
+    for wide_body, touch_edge, jumps in ((relaxed_body(body), False, False), (body, True, False),
+                                         (relaxed_body(body), True, False), (body, False, True),
+                                         (relaxed_body(body), True, True)):
+        wide = LevelPlanner(doom_map, skill, wide_body, touch_edge, jumps)
         second = wide.plan()
         searched += second.searched
         if second.reachable:
-            second.relaxed = True
+            second.relaxed = wide_body is not body or touch_edge
             second.searched = searched
             return second, wide
     return plan, planner
@@ -672,7 +708,7 @@ FIT_FLOOR_S = 180.0
 # The player's top running speed, map units per tic: the engine's run thrust (forwardmove 50 × 2048)
 # against its friction (0xE800/0x10000) settles at 50 × 2048 / 65536 / (1 − 0.90625) ≈ 16.7; the
 # odometer measures 66.3 per 4-tic decision in play (docs/measurements.md).
-RUN_UNITS_PER_TIC = 50 * 2048 / 65536 / (1 - 0xE800 / 0x10000)
+RUN_UNITS_PER_TIC = DOOM_RUN_THRUST / (1 - DOOM_FRICTION)
 
 
 def plan_walk_length(plan: Plan, start: tuple[float, float]) -> float:

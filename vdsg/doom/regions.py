@@ -20,6 +20,7 @@ import numpy as np
 
 from vdsg.doom.doors import Features
 from vdsg.doom.grid import DoomGrid, doom_body
+from vdsg.doom.jumps import Jump, find_jumps
 from vdsg.doom.machinery import Machinery
 from vdsg.navigator.grid import DIRECTIONS
 
@@ -43,7 +44,8 @@ class Gate:
 
 
 class Regions:
-    def __init__(self, machinery: Machinery, skill: int = 3, body=None, touch_edge: bool = False):
+    def __init__(self, machinery: Machinery, skill: int = 3, body=None, touch_edge: bool = False,
+                 jumps: bool = False):
         self.machinery = machinery
         self.body = body or doom_body()
         self.doom_grid = DoomGrid(machinery.map, Features(), self.body, skill, touch_edge)
@@ -77,6 +79,13 @@ class Regions:
             for a, b in zip(self.region_of[src], self.region_of[dest[d][src]]):
                 if a != b:
                     self.static_links[int(a)].add(int(b))
+        # Running jumps (see vdsg/doom/jumps.py), looked for only when asked: from static cells at
+        # the start heights (one-way region links), and from the cells of each moved sector at
+        # each height a line sends it to (taken when that height is available).
+        self.jump_links: dict[tuple[int, int], Jump] = {}
+        self.gate_jumps: list[Jump] = []
+        if jumps:
+            self._find_jumps(machinery, static)
         adjacency = np.ones((8, size), dtype=bool) & valid
         self.gates = self._label(self.gate_cell, adjacency & self.gate_cell[dest], dest, self.gate_of,
                                  as_region=False)
@@ -84,6 +93,38 @@ class Regions:
         self._valid = valid
         self._cache: dict[tuple, tuple[dict[int, set[int]], dict[int, set[int]]]] = {}
         self._moves: dict[tuple, dict[int, list[int]]] = {}
+
+    def _find_jumps(self, machinery: Machinery, static: np.ndarray) -> None:
+        dg, grid = self.doom_grid, self.grid
+        region_of = self.region_of
+        def between_regions(a: int, b: int):
+            ra, rb = int(region_of[a]), int(region_of[b])
+            return (ra, rb) if ra >= 0 and rb >= 0 and ra != rb else None
+
+        known = {(a, b) for a, links in self.static_links.items() for b in links}
+        heights = dg._heights
+        for jump in find_jumps(machinery.map, grid, self.free, self.body, dg.centre_sector,
+                               heights["live"], heights["live_ceiling"], dg.floors, dg.ceilings,
+                               takeoff_mask=static, pair_of=between_regions, known=known):
+            a, b = between_regions(jump.takeoff, jump.landing)
+            self.static_links[a].add(b)
+            self.jump_links[(a, b)] = jump
+        for sector in sorted(machinery.moved_sectors()):
+            floors_at = {f for line in machinery.movers[sector]
+                         for f, _ in machinery.mechanisms[line].heights.get(sector, ())}
+            touching = np.zeros(grid.size, dtype=bool)
+            touching[dg.inc_cell[dg.inc_sector == sector]] = True
+            takeoff = touching & self.gate_cell
+            for floor in sorted(floors_at - {float(machinery.floors[sector])}):
+                floors = dg.floors.copy()
+                floors[sector] = floor
+                cell_floor = dg._cell_extreme(floors, True)
+                into_region = lambda a, b: int(region_of[b]) if region_of[b] >= 0 else None  # noqa: E731
+                self.gate_jumps += find_jumps(machinery.map, grid, self.free, self.body,
+                                              dg.centre_sector, cell_floor,
+                                              heights["live_ceiling"], floors, dg.ceilings,
+                                              takeoff_mask=takeoff, needs=((sector, floor),),
+                                              pair_of=into_region)
 
     # ----- labelling ---------------------------------------------------------------------------
 
@@ -187,6 +228,7 @@ class Regions:
                 static_floor[i] = np.nan  # touches no sector: never walkable
             moving.append(tuple(t for t in touched if t in options))
         moves: set[tuple[int, int]] = set()
+        seen_shapes: dict[tuple, bool] = {}
         for a, c in enumerate(local):
             if not self.gate_cell[c] and not any(self.gate_cell[self._dest[d, c]] for d in range(8)):
                 continue
@@ -205,7 +247,13 @@ class Regions:
                     if not all(s in index and self.free[s] for s in side_cells):
                         continue
                     sides = tuple(index[s] for s in side_cells)
-                if self._fits_some_heights(a, b, sides, static_floor, static_ceiling, moving, options):
+                # moves between cells with the same heights and moved sectors fit alike: once each
+                shape = tuple((static_floor[i], static_ceiling[i], moving[i]) for i in (a, b, *sides))
+                fits = seen_shapes.get(shape)
+                if fits is None:
+                    fits = seen_shapes[shape] = self._fits_some_heights(
+                        a, b, sides, static_floor, static_ceiling, moving, options)
+                if fits:
                     moves.add((int(c), n))
         out_of: dict[int, list[int]] = {}
         for a, b in moves:
