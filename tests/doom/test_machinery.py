@@ -118,6 +118,8 @@ def test_a_strip_two_radii_wide_between_higher_floors_is_bridged():
     plan, planner = precheck(doom_map)
     assert plan.reachable and plan.relaxed and [s.kind for s in plan.steps] == ["exit"]
     assert planner.regions.doom_grid.touch_edge
+    assert plan.unroutable == ["the exit (reached only on the relaxed grid)"]
+    assert plan.sentence().endswith("not on the navigator's grid: the exit (reached only on the relaxed grid)")
     wider = [rooms[0], Room(264, 0, 328, 256, floor=-24), Room(328, 0, 584, 256, floor=8)]
     too_wide = build_map(wider, (Special(584, 112, 584, 144, EXIT_SWITCH, front=2),), start=(64, 64))
     plan = precheck(too_wide)[0]  # 64 wide: no grid bridges it, a running jump does
@@ -138,7 +140,7 @@ def test_a_running_jump_crosses_a_trench_no_stair_climbs_out_of():
     assert not LevelPlanner(_trench(112)).plan().reachable  # no jump on the plain grid
     plan, planner = precheck(_trench(112))
     assert plan.reachable and not plan.relaxed and [s.kind for s in plan.steps] == ["exit"]
-    assert len(plan.unroutable) == 1 and plan.unroutable[0].startswith("a running jump from (392, ")
+    assert len(plan.unroutable) == 1 and plan.unroutable[0].startswith("a running jump from (392, ")  # the only one
     jump = next(iter(planner.regions.jump_links.values()))
     assert jump.run_up[0] < 100 and jump.landing_point[0] > 384 + 112 - 16  # on the far ledge
     assert not precheck(_trench(160))[0].reachable

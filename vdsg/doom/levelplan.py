@@ -73,7 +73,9 @@ class Plan:
     # True when the exit was reached only on the relaxed grid (see `precheck`): some passage on
     # the way is narrower than the grid resolves at the body's full radius.
     relaxed: bool = False
-    # Moves on the way the navigator's grid has no edge for (running jumps across a gap), in words.
+    # What the plan counts on that the navigator's grid does not route, in words: the steps the
+    # grid at the body's full radius does not reach (for a relaxed plan), and running jumps across
+    # gaps (the navigator's grid has no such move).
     unroutable: list[str] = field(default_factory=list)
 
     @property
@@ -85,8 +87,7 @@ class Plan:
             return f"no way to the exit: {self.missing}"
         words = "to the exit: " + " → ".join(s.words for s in self.steps)
         if self.unroutable:
-            words += ("; on the way, " + "; ".join(self.unroutable)
-                      + " (the navigator's grid has no such move)")
+            words += "; not on the navigator's grid: " + "; ".join(self.unroutable)
         return words
 
 
@@ -597,12 +598,40 @@ class LevelPlanner:
                     f"reached: the way there needs {what} at ({x:.0f}, {y:.0f}), which no line changes")
         return ""
 
+    def steps_out_of_reach(self, plan: Plan) -> list[str]:
+        """The steps of a plan made on another grid (the relaxed one) that this planner's grid
+        does not reach when the plan's steps before them are done in order, in words: where the
+        plan counts on a passage narrower than this grid resolves."""
+        origins = set(self._entry(self.start_cells, frozenset()))
+        fired: set[int] = set()
+        keys: set[str] = set()
+        out = []
+        for step in plan.steps:
+            action = next((a for a in self.actions if (step.kind == "key" and a.kind == "key"
+                                                       and a.thing == step.thing)
+                           or (step.kind != "key" and a.mech is not None and a.mech.line == step.line)),
+                          None)
+            if action is None:
+                continue
+            reach, cells, _ = self._reach_tree(frozenset(origins), frozenset(fired))
+            locked = action.key is not None and action.kind != "key" and action.key not in keys
+            if locked or self._doable(action, reach, cells) is None:
+                out.append(f"{step.words} (reached only on the relaxed grid)")
+            if action.kind == "key":
+                keys.add(action.key)
+            elif action.mech.is_teleport:
+                dest = action.mech.destination
+                origins |= self._entry(self.regions.nearest_free(dest.x, dest.y), frozenset(fired))
+            elif action.mech.heights:
+                fired.add(action.mech.line)
+        return out
+
     # ----- words -------------------------------------------------------------------------------
 
     def region_words(self, region: int) -> str:
         """A region in general words: its size and where it lies from the start."""
         if region < 0:
-            return "on a moving floor"
+            return "the area of a moving floor"
         reg = self.regions.regions[region]
         per_metre = self.regions.body.units_per_metre
         side = math.sqrt(reg.area) / per_metre
@@ -667,6 +696,8 @@ def precheck(doom_map: DoomMap, skill: int = 3, body=None) -> tuple[Plan, LevelP
         if second.reachable:
             second.relaxed = wide_body is not body or touch_edge
             second.searched = searched
+            if second.relaxed:  # which steps the grid at the body's full radius does not reach
+                second.unroutable = planner.steps_out_of_reach(second) + second.unroutable
             return second, wide
     return plan, planner
 
