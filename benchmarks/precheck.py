@@ -1,7 +1,9 @@
 """The pre-check: a causal plan to the exit on every map of Freedoom 1 and the first ten of Freedoom 2.
 
 For each map (skill 3) it prints whether the exit is reachable, the plan's length (actions), the
-keys it takes, whether it needed the secret exit, and for an unreachable exit what is missing.
+keys it takes, whether it needed the secret exit, how many of its moves the navigator's grid does
+not route (steps reached only on a relaxed grid, running jumps), and for an unreachable exit what
+is missing.
 
     .venv/bin/python benchmarks/precheck.py [--maps E1M1,MAP01] [--skill 3] [--plans]
 """
@@ -35,7 +37,7 @@ def main(argv=None) -> int:
         wanted = {m.strip().upper() for m in args.maps.split(",")}
         todo = [(w, m) for w, m in todo if m in wanted]
     print(f"{'wad':<14}{'map':<7}{'exit':<12}{'steps':>6}{'keys':>18}{'states':>8}{'s':>6}"
-          f"{'walk m':>8}{'limit s':>8}  missing")
+          f"{'walk m':>8}{'limit s':>8}{'off':>4}{'jumps':>6}  missing")
     unreachable = 0
     for wad, name in todo:
         t0 = time.perf_counter()
@@ -51,14 +53,18 @@ def main(argv=None) -> int:
         status += "*" if plan.relaxed else ""
         unreachable += not plan.reachable
         keys = ",".join(plan.keys_needed) or "-"
+        jumps = sum("running jump" in words for words in plan.unroutable)
         print(f"{wad:<14}{name:<7}{status:<12}{len(plan.steps):>6}{keys:>18}{plan.searched:>8}"
-              f"{took:>6.1f}{walk_m:>8.0f}{limit:>8.0f}  {plan.missing}")
+              f"{took:>6.1f}{walk_m:>8.0f}{limit:>8.0f}{len(plan.unroutable) - jumps:>4}{jumps:>6}"
+              f"  {plan.missing}")
         if args.plans:
             print(f"    {plan.sentence()}")
         sys.stdout.flush()
     print(f"{len(todo) - unreachable}/{len(todo)} maps reachable at skill {args.skill}"
           " (* reachable only on the grid relaxed by half a cell); walk m: the plan's straight legs;"
-          " limit s: the time limit that fits it (vdsg/doom/levelplan.py fitting_time_limit_s)")
+          " limit s: the time limit that fits it (vdsg/doom/levelplan.py fitting_time_limit_s);"
+          " off: steps the grid at the body's full radius does not reach; jumps: running jumps the"
+          " plan needs (neither is on the navigator's grid: --plans names them)")
     return 0
 
 
