@@ -28,7 +28,7 @@ import numpy as np
 from vdsg.doom import specials as sp
 from vdsg.doom.specials import KEY_THINGS, TELEPORT_DESTINATION, Special
 from vdsg.doom.wad import DoomMap, Linedef
-from vdsg.navigator.geometry import scanline_crossings
+from vdsg.doom.grid import sectors_on_row
 
 BOSS_TAGS = (666, 667)
 BOSS_DEATH = Special(0, "kill", False, sp.TAGGED, sp.FLOOR, "LNF")
@@ -143,6 +143,23 @@ class Machinery:
                 continue
             self.stacks[sector] = [(frozenset(m.line for m in group), float(group[0].special.motion[1:]),
                                     group[0].special.repeatable) for group in triggers]
+
+    def lift_low_ends(self, line: int, floors: dict[int, set[float]]) -> dict[int, set[tuple[float, float]]]:
+        """The low ends a lift fired by `line` can reach when its neighbours' floors can be at
+        `floors` (per sector, the heights other fired lines send it to): the engine reckons LNF
+        when the lift is called, so a floor beside it lowered first (one that drops into a pit)
+        takes the lift down with it. Only heights below the low end reckoned at the start."""
+        mech = self.mechanisms[line]
+        if mech.special.action not in (sp.LIFT, sp.PLATFORM):
+            return {}
+        out: dict[int, set[tuple[float, float]]] = {}
+        for sector, states in mech.heights.items():
+            low = min(f for f, _ in states)
+            lower = {f for n in self.neighbours[sector] if n not in mech.heights
+                     for f in floors.get(n, ()) if f < low}
+            if lower:
+                out[sector] = {(f, float(self.ceilings[sector])) for f in lower}
+        return out
 
     def stacked_heights(self, sector: int, fired: frozenset[int]) -> tuple[tuple[float, float], ...]:
         """The heights a floor in `stacks` can reach once the lines `fired` have fired: every sum
@@ -337,14 +354,9 @@ class Machinery:
     # ----- queries -----------------------------------------------------------------------------
 
     def sector_at(self, x: float, y: float) -> int | None:
-        """The sector containing a point (the side facing it of the nearest line to its west)."""
-        idx, xs, upward = scanline_crossings(self.segments, float(y))
-        west = xs <= x
-        if not west.any():
-            return None
-        best = int(np.flatnonzero(west)[np.argmax(xs[west])])
-        line = self.map.linedefs[int(idx[best])]
-        return line.front if upward[best] else line.back
+        """The sector containing a point (see `grid.sectors_on_row`)."""
+        sector = int(sectors_on_row(self.map, self.segments, np.array([float(x)]), float(y))[0])
+        return None if sector < 0 else sector
 
     def _sectors_near(self, x: float, y: float) -> list[int]:
         out = []

@@ -12,6 +12,7 @@ so a ride is a move onto the low lift and off the high one).
 
 from __future__ import annotations
 
+import itertools
 from collections import deque
 from dataclasses import dataclass
 
@@ -19,6 +20,7 @@ import numpy as np
 
 from vdsg.doom.doors import Features
 from vdsg.doom.grid import DoomGrid, doom_body
+from vdsg.doom.jumps import Jump, find_jumps
 from vdsg.doom.machinery import Machinery
 from vdsg.navigator.grid import DIRECTIONS
 
@@ -42,7 +44,8 @@ class Gate:
 
 
 class Regions:
-    def __init__(self, machinery: Machinery, skill: int = 3, body=None, touch_edge: bool = False):
+    def __init__(self, machinery: Machinery, skill: int = 3, body=None, touch_edge: bool = False,
+                 jumps: bool = False):
         self.machinery = machinery
         self.body = body or doom_body()
         self.doom_grid = DoomGrid(machinery.map, Features(), self.body, skill, touch_edge)
@@ -76,6 +79,13 @@ class Regions:
             for a, b in zip(self.region_of[src], self.region_of[dest[d][src]]):
                 if a != b:
                     self.static_links[int(a)].add(int(b))
+        # Running jumps (see vdsg/doom/jumps.py), looked for only when asked: from static cells at
+        # the start heights (one-way region links), and from the cells of each moved sector at
+        # each height a line sends it to (taken when that height is available).
+        self.jump_links: dict[tuple[int, int], Jump] = {}
+        self.gate_jumps: list[Jump] = []
+        if jumps:
+            self._find_jumps(machinery, static)
         adjacency = np.ones((8, size), dtype=bool) & valid
         self.gates = self._label(self.gate_cell, adjacency & self.gate_cell[dest], dest, self.gate_of,
                                  as_region=False)
@@ -83,6 +93,38 @@ class Regions:
         self._valid = valid
         self._cache: dict[tuple, tuple[dict[int, set[int]], dict[int, set[int]]]] = {}
         self._moves: dict[tuple, dict[int, list[int]]] = {}
+
+    def _find_jumps(self, machinery: Machinery, static: np.ndarray) -> None:
+        dg, grid = self.doom_grid, self.grid
+        region_of = self.region_of
+        def between_regions(a: int, b: int):
+            ra, rb = int(region_of[a]), int(region_of[b])
+            return (ra, rb) if ra >= 0 and rb >= 0 and ra != rb else None
+
+        known = {(a, b) for a, links in self.static_links.items() for b in links}
+        heights = dg._heights
+        for jump in find_jumps(machinery.map, grid, self.free, self.body, dg.centre_sector,
+                               heights["live"], heights["live_ceiling"], dg.floors, dg.ceilings,
+                               takeoff_mask=static, pair_of=between_regions, known=known):
+            a, b = between_regions(jump.takeoff, jump.landing)
+            self.static_links[a].add(b)
+            self.jump_links[(a, b)] = jump
+        for sector in sorted(machinery.moved_sectors()):
+            floors_at = {f for line in machinery.movers[sector]
+                         for f, _ in machinery.mechanisms[line].heights.get(sector, ())}
+            touching = np.zeros(grid.size, dtype=bool)
+            touching[dg.inc_cell[dg.inc_sector == sector]] = True
+            takeoff = touching & self.gate_cell
+            for floor in sorted(floors_at - {float(machinery.floors[sector])}):
+                floors = dg.floors.copy()
+                floors[sector] = floor
+                cell_floor = dg._cell_extreme(floors, True)
+                into_region = lambda a, b: int(region_of[b]) if region_of[b] >= 0 else None  # noqa: E731
+                self.gate_jumps += find_jumps(machinery.map, grid, self.free, self.body,
+                                              dg.centre_sector, cell_floor,
+                                              heights["live_ceiling"], floors, dg.ceilings,
+                                              takeoff_mask=takeoff, needs=((sector, floor),),
+                                              pair_of=into_region)
 
     # ----- labelling ---------------------------------------------------------------------------
 
@@ -168,37 +210,50 @@ class Regions:
         local = np.concatenate([gate.cells, *gate.border.values()]) if gate.border else gate.cells
         local = np.unique(local)
         index = {int(c): i for i, c in enumerate(local)}
-        incidence = [dg.sectors_of(int(c)) for c in local]
-        options = {s: [(float(m.floors[s]), float(m.ceilings[s])), *available.get(s, ())]
+        options = {s: tuple(dict.fromkeys([(float(m.floors[s]), float(m.ceilings[s])),
+                                           *available.get(s, ())]))
                    for s in gate.sectors}
-        configs = max(len(v) for v in options.values()) if options else 1
-        floors0, ceilings0 = m.floors.copy(), m.ceilings.copy()
+        # Per cell: the highest floor and lowest ceiling of the sectors it touches that no line
+        # moves, and the moved sectors it touches (whose heights the move's test tries in turn).
+        static_floor = np.full(local.size, -np.inf)
+        static_ceiling = np.full(local.size, np.inf)
+        moving: list[tuple[int, ...]] = []
+        for i, c in enumerate(local):
+            touched = [int(t) for t in dg.sectors_of(int(c))]
+            fixed = [t for t in touched if t not in options]
+            if fixed:
+                static_floor[i] = float(m.floors[fixed].max())
+                static_ceiling[i] = float(m.ceilings[fixed].min())
+            elif not touched:
+                static_floor[i] = np.nan  # touches no sector: never walkable
+            moving.append(tuple(t for t in touched if t in options))
         moves: set[tuple[int, int]] = set()
-        for k in range(configs):
-            floors, ceilings = floors0.copy(), ceilings0.copy()
-            for s, opts in options.items():
-                floors[s], ceilings[s] = opts[min(k, len(opts) - 1)]
-            cf = np.array([floors[i].max() if len(i) else -np.inf for i in incidence])
-            cc = np.array([ceilings[i].min() if len(i) else np.inf for i in incidence])
-            for a, c in enumerate(local):
-                if not self.gate_cell[c] and not any(self.gate_cell[self._dest[d, c]] for d in range(8)):
+        seen_shapes: dict[tuple, bool] = {}
+        for a, c in enumerate(local):
+            if not self.gate_cell[c] and not any(self.gate_cell[self._dest[d, c]] for d in range(8)):
+                continue
+            for d, (dx, dy) in enumerate(DIRECTIONS):
+                if not self._valid[d, c]:
                     continue
-                for d, (dx, dy) in enumerate(DIRECTIONS):
-                    if not self._valid[d, c]:
+                n = int(self._dest[d, c])
+                b = index.get(n)
+                if b is None or not self.free[n]:
+                    continue
+                if not (self.gate_cell[c] or self.gate_cell[n]):
+                    continue
+                sides: tuple[int, ...] = ()
+                if dx and dy:
+                    side_cells = (int(c + dx), int(c + dy * self.grid.nx))
+                    if not all(s in index and self.free[s] for s in side_cells):
                         continue
-                    n = int(self._dest[d, c])
-                    b = index.get(n)
-                    if b is None or not self.free[n]:
-                        continue
-                    if not (self.gate_cell[c] or self.gate_cell[n]):
-                        continue
-                    if not self._fits(cf, cc, a, b):
-                        continue
-                    if dx and dy:
-                        sides = (int(c + dx), int(c + dy * self.grid.nx))
-                        if not all(s in index and self.free[s] and self._fits(cf, cc, a, index[s])
-                                   for s in sides):
-                            continue
+                    sides = tuple(index[s] for s in side_cells)
+                # moves between cells with the same heights and moved sectors fit alike: once each
+                shape = tuple((static_floor[i], static_ceiling[i], moving[i]) for i in (a, b, *sides))
+                fits = seen_shapes.get(shape)
+                if fits is None:
+                    fits = seen_shapes[shape] = self._fits_some_heights(
+                        a, b, sides, static_floor, static_ceiling, moving, options)
+                if fits:
                     moves.add((int(c), n))
         out_of: dict[int, list[int]] = {}
         for a, b in moves:
@@ -220,6 +275,23 @@ class Regions:
                              if self.region_of[c] >= 0 and self.region_of[c] != region}
             cells_reached[region] = {c for c in seen if self.gate_cell[c]}
         return links, cells_reached
+
+    def _fits_some_heights(self, a, b, sides, static_floor, static_ceiling, moving, options) -> bool:
+        """Whether the move a→b (and, for a diagonal, a→each side cell) fits with each moved sector
+        the cells touch at one of its available heights: every combination of those sectors'
+        heights is tried (one height per sector, shared by the cells that touch it), so a lift
+        low beside a floor still at its start height counts, whichever order they moved in."""
+        cells = (a, b, *sides)
+        sectors = sorted({s for i in cells for s in moving[i]})
+        for combo in itertools.product(*(options[s] for s in sectors)):
+            at = dict(zip(sectors, combo))
+            floors, ceilings = {}, {}
+            for i in cells:
+                floors[i] = max([static_floor[i], *(at[s][0] for s in moving[i])])
+                ceilings[i] = min([static_ceiling[i], *(at[s][1] for s in moving[i])])
+            if all(self._fits(floors, ceilings, a, other) for other in (b, *sides)):
+                return True
+        return False
 
     def _fits(self, floors, ceilings, a, b) -> bool:
         body = self.body
