@@ -15,13 +15,19 @@ from typing import Protocol
 
 from vdsg.decision import Admission
 from vdsg.engines.base import Units
-from vdsg.facts import CLEARANCE_BEARINGS, Arm, Enemy, Facts, Pickup, best_health, relative_bearing, suspects
+from vdsg.facts import CLEARANCE_BEARINGS, Arm, Enemy, Facts, Pickup, best_health, relative_bearing, suspects, wrap_deg
 from vdsg.spec import BUTTONS, Button, Goal, SLOT_OF, select_button
 from vdsg.spec.mask import ButtonVector
 
 ROUTED_GOALS = (Goal.EXPLORE, Goal.HEAL, Goal.RESUPPLY)  # the goals whose movement the route decides
 MAX_TURN_DEG = 120.0  # per decision; a person's flick, and enough to face any waypoint in two
 BACKPEDAL_WITHIN_M = 2.5  # an enemy this close is backed away from while firing
+# A melee-only enemy is kept farther than its reach plus the ground it walks in this long: the
+# pilot sees it every decision, and its own back-pedal needs a few decisions to reach full pace.
+MELEE_LEAD_S = 0.5
+# A step within this angle of a projectile's line counts as a step along it (the eight bearings
+# are 45° apart: one pair of them lies within 22.5° of any line).
+ALONG_LINE_DEG = 22.5
 
 
 @dataclass(frozen=True)
@@ -181,8 +187,9 @@ class Actuator:
         return motion, target, f"with the {weapon}{how}", f"enemy {e.id}|{weapon}"
 
     def _footwork(self, f: Facts, e: Enemy, melee: bool, in_hand: Arm | None) -> tuple[Motion, str]:
-        """Close in with a melee weapon; back away from an enemy at arm's length (straight back, or
-        on the open side when a wall is behind); else stand and aim.
+        """Close in with a melee weapon; keep a melee-only enemy beyond its reach; back away from an
+        enemy at arm's length (straight back, or on the open side when a wall is behind); else
+        stand and aim.
 
         Standing is measured: fighting while moving along the route (beyond 4 m) cleared E1M1 in
         fewer seeds (43/80) and Wolf map 1 in 2/10, so the pilot stands to shoot.
@@ -192,6 +199,12 @@ class Actuator:
             if e.distance > (in_hand.melee_range or 0) + e.radius:
                 return Motion(1.0), ""
             return Motion(), ""
+        if e.melee_only and e.speed > 0 and f.clearance and e.distance < self._keep_away(e):
+            # Back away from where it comes from, on the open side; across its path when the
+            # ground behind is closed (never into a wall with it at arm's length).
+            heading = self._step_heading(f, wrap_deg(e.bearing_deg + 180.0), floor=-0.1)
+            if heading is not None:
+                return self._step(heading, self._lead(f, e)), ", keeping out of its reach"
         if e.distance < BACKPEDAL_WITHIN_M * m and f.clearance:
             # Straight back where the ground is open; with a wall behind, back away on the open
             # side, as the dodge chooses its step (cornered at arm's length is how imps kill).
@@ -200,6 +213,10 @@ class Actuator:
                 away = math.radians(heading)
                 return Motion(_full(math.cos(away)), _full(math.sin(away))), ", backing off"
         return Motion(), ""
+
+    def _keep_away(self, e: Enemy) -> float:
+        """How far a melee-only enemy is kept: its reach plus the ground it covers in MELEE_LEAD_S."""
+        return e.reach + e.speed * MELEE_LEAD_S
 
     def _lead(self, f: Facts, e: Enemy) -> float:
         """The enemy's bearing after the pilot drifts as far as it did over the last decision."""
@@ -221,18 +238,60 @@ class Actuator:
         return min(pool, key=lambda a: a.rank) if pool else None
 
     def _dodge(self, f: Facts) -> tuple[Motion, str, str, str]:
+        """Step across the line of the projectile that arrives first (never along any incoming
+        one's line), toward open ground, firing at the enemy in view as it goes."""
         if f.threats:
             t = min(f.threats, key=lambda t: t.eta_tics)
-            heading = self._dodge_heading(f, t.away_bearing_deg)
-            away = math.radians(heading)
             seen = f.visible_enemies()
-            aim = seen[0].bearing_deg if seen else 0.0  # keep facing the fight while stepping aside
+            e = min(seen, key=lambda e: (not e.faces_pilot, e.distance)) if seen else None
+            turn = self._lead(f, e) if e is not None else 0.0  # keep facing the fight while stepping aside
+            heading = self._step_heading(f, t.away_bearing_deg) if f.clearance else None
+            if heading is None:
+                heading = t.away_bearing_deg
             target = f"{t.kind} {self.units.metres(t.distance):.1f} m {_side(t.bearing_deg)}"
-            motion = Motion(_full(math.cos(away)), _full(math.sin(away)), aim)
+            motion = replace(self._step(heading, turn), trigger=self._can_shoot(f, e))
             return motion, target, f"stepping {_side(heading)} off its line", f"threat {t.id}"
         side = self._dodge_side
         self._dodge_side = -side
         return Motion(0.0, side, 0.0), "no projectile seen", "side-stepping", "none"
+
+    def _step_heading(self, f: Facts, want_deg: float, floor: float = -math.inf) -> float | None:
+        """The clearance bearing to step along: as near `want_deg` as the open ground allows, and
+        never along the line of a projectile on its way while any other bearing is open.
+
+        Each bearing scores cos(its angle to `want_deg`) times the share of a step the ground allows;
+        a bearing along a projectile's line scores below every other. None when no bearing has room
+        for a step or every bearing scores at or below `floor`.
+        """
+        need = 2.0 * self.units.player_radius
+        along = math.cos(math.radians(ALONG_LINE_DEG))
+        best, score = None, -math.inf
+        for bearing, room in zip(CLEARANCE_BEARINGS, f.clearance or ()):
+            if room < need:
+                continue
+            s = math.cos(math.radians(bearing - want_deg))
+            if any(t.along_line(bearing) > along for t in f.threats):
+                s -= 3.0
+            if s > score:
+                best, score = bearing, s
+        return best if score > floor else None
+
+    def _step(self, heading_deg: float, turn_deg: float) -> Motion:
+        """A running step along `heading_deg` (relative to the heading now) while turning by
+        `turn_deg`: the step is held while the turn happens, so it is aimed from the heading half-way
+        through the turn."""
+        away = math.radians(heading_deg - 0.5 * max(-MAX_TURN_DEG, min(MAX_TURN_DEG, turn_deg)))
+        return Motion(_full(math.cos(away)), _full(math.sin(away)), turn_deg)
+
+    def _can_shoot(self, f: Facts, e: Enemy | None) -> bool:
+        """Whether the weapon in hand may be fired at `e` now, without stopping to change weapons."""
+        if e is None or not f.weapon_ready:
+            return False
+        in_hand = next((a for a in f.arms if a.weapon == f.in_hand), None)
+        if in_hand is None or not in_hand.usable or in_hand.melee_range is not None or e.distance < in_hand.min_range:
+            return False
+        aim_tolerance = max(1.0, math.degrees(math.atan2(0.7 * e.radius, max(e.distance, 1.0))))
+        return abs(e.bearing_deg) <= aim_tolerance
 
     def _dodge_heading(self, f: Facts, away_deg: float) -> float:
         """The bearing to step along: off the projectile's line, where the ground is open.
@@ -251,11 +310,19 @@ class Actuator:
         return best
 
     def _retreat(self, f: Facts) -> tuple[Motion, str, str, str]:
+        """Back away from the nearest enemy in view, facing it; on the open side, and across (never
+        along) the line of a projectile on its way."""
         seen = f.visible_enemies()
         if not seen:
             return Motion(-1.0), "nothing in view", "backing away", "none"
         e = seen[0]
-        return Motion(-1.0, 0.0, e.bearing_deg), f"away from {e.kind} #{e.id} {self.units.metres(e.distance):.1f} m", "", f"enemy {e.id}"
+        target = f"away from {e.kind} #{e.id} {self.units.metres(e.distance):.1f} m"
+        # Away or across, never toward it: with every such bearing closed, straight back as before.
+        heading = self._step_heading(f, wrap_deg(e.bearing_deg + 180.0), floor=-0.1) if f.clearance else None
+        if heading is None:
+            return Motion(-1.0, 0.0, e.bearing_deg), target, "", f"enemy {e.id}"
+        motion = replace(self._step(heading, e.bearing_deg), trigger=self._can_shoot(f, e))
+        return motion, target, f"backing {_side(heading)}", f"enemy {e.id}"
 
     def _search(self, f: Facts) -> tuple[Motion, str, str, str]:
         likely = suspects(f, self.units.units_per_metre)

@@ -38,6 +38,12 @@ class Enemy:
     faces_pilot: bool
     radius: float
     columns: tuple[int, int] | None = None  # leftmost, rightmost screen column when in view
+    # What the engine's own definition of its kind says (unknown: zero and False, and no footwork
+    # reads anything into them):
+    speed: float = 0.0  # how fast it walks toward the pilot, length units per second
+    reach: float = 0.0  # how close its melee attack lands, centre to centre (0: it has none)
+    melee_only: bool = False  # it hurts only at arm's length (it has no ranged attack)
+    hitscan: bool = False  # its ranged attack hits at once (no projectile to step away from)
 
 
 @dataclass(frozen=True)
@@ -67,6 +73,13 @@ class Threat:
     eta_tics: float
     miss_distance: float
     away_bearing_deg: float = 90.0  # the direction, relative to the heading, that leaves its line fastest
+    speed: float = 0.0  # length units per tic along its line
+    radius: float = 0.0  # its own radius: it hits when it passes within this plus the pilot's
+
+    def along_line(self, bearing_deg: float) -> float:
+        """How much of a step along `bearing_deg` runs along the projectile's line (|cos| of the
+        angle to its line: 1 along it, 0 straight across it)."""
+        return abs(math.sin(math.radians(bearing_deg - self.away_bearing_deg)))
 
 
 @dataclass(frozen=True)

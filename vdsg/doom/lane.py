@@ -17,6 +17,7 @@ from vdsg.navigator.grid import key_mask
 from vdsg.doom.mapsource import doom_navigator, navigator_from_wad
 from vdsg.navigator.navigator import Navigator, level_plan_header, navigator_header
 from vdsg.navigator.steering import NavigatorRouter
+from vdsg.doom.bestiary import fast_monsters
 from vdsg.doom.situation import DoomSituation
 
 
@@ -72,7 +73,8 @@ def doom_lane(cfg, engine) -> Lane:
     if nav is not None:
         nav.watch_decisions = watch_decisions(engine.units, nav.source.slowest_cycle_tics())
         nav.source.tics_per_decision = engine.units.tics_per_decision
-    report = DoomSituation(engine.units, ground=GridGround(nav) if nav is not None else None)
+    report = DoomSituation(engine.units, ground=GridGround(nav) if nav is not None else None,
+                           fast_monsters=fast_monsters(engine.skill))
     if nav is not None:
         report.set_reachability(lambda pickup_id: pickup_id not in nav.memory.given_up)
     situation = DoomLaneSituation(report, nav)

@@ -15,16 +15,10 @@ import numpy as np
 
 from vdsg.engines.base import Observation, Pose, Units
 from vdsg.doom.adapter import DoomDetail, ObjectInfo
+from vdsg.doom.bestiary import MELEE_RANGE, PROJECTILE_RADII, monster
 from vdsg.facts import CLEARANCE_BEARINGS, Arm, Enemy, Facts, Pickup, PickupKind, Threat, relative_bearing, wrap_deg
 from vdsg.spec import SLOT_OF, Weapon
 
-MONSTER_RADIUS: dict[str, float] = {
-    "Zombieman": 20, "ShotgunGuy": 20, "ChaingunGuy": 20, "DoomImp": 20, "Demon": 30, "Spectre": 30,
-    "LostSoul": 16, "Cacodemon": 31, "PainElemental": 31, "BaronOfHell": 24, "HellKnight": 24,
-    "Revenant": 20, "Fatso": 48, "Arachnotron": 64, "Archvile": 20, "Cyberdemon": 40,
-    "SpiderMastermind": 128, "WolfensteinSS": 20, "CommanderKeen": 16,
-}
-MELEE_ONLY = frozenset({"Demon", "Spectre", "LostSoul"})
 
 WEAPON_PICKUPS: dict[str, Weapon] = {
     "Shotgun": Weapon.SHOTGUN, "SuperShotgun": Weapon.SUPER_SHOTGUN, "Chaingun": Weapon.CHAINGUN,
@@ -57,7 +51,7 @@ PICKUP_CATEGORIES: dict[str, PickupKind] = {
 }
 # Projectiles that hurt; BulletPuff shares the category but is a spent bullet's smoke.
 HARMLESS_EXPLOSIVES = frozenset({"BulletPuff"})
-PROJECTILE_RADIUS = 8.0
+PROJECTILE_RADIUS = 8.0  # the margin a flight is looked at within (twice pilot plus this)
 
 # Slot → the weapons it holds, in the order ViZDoom's WEAPONn count fills them for DOOM's IWADs.
 SLOT_WEAPONS: dict[int, tuple[Weapon, ...]] = {
@@ -98,6 +92,7 @@ class DoomSituation:
     radar_range_m: float = 30.0
     retreat_room_m: float = 1.5  # ground behind: this much open straight back
     clearance_m: float = 3.0  # how far to look for open ground along CLEARANCE_BEARINGS
+    fast_monsters: bool = False  # the skill's fast monsters (Nightmare): the kinds marked fast walk twice as fast
     _last_damage_taken: float = 0.0
     _keys_held: set[str] = field(default_factory=set)
     _keys_seen: dict[int, tuple[str, float, float]] = field(default_factory=dict)
@@ -122,7 +117,8 @@ class DoomSituation:
         for o in detail.objects:
             distance = math.hypot(o.x - pose.x, o.y - pose.y)
             if o.category == "Monster":
-                enemies.append(_enemy(o, pose, distance, o.id in visible_ids, columns.get(o.id)))
+                enemies.append(_enemy(o, pose, distance, o.id in visible_ids, columns.get(o.id), self.units,
+                                      self.fast_monsters))
             elif o.category in PICKUP_CATEGORIES and distance <= radar:
                 pickups.append(_pickup(o, pose, distance, o.id in visible_ids))
             elif o.category == "Explosive" and o.name not in HARMLESS_EXPLOSIVES:
@@ -199,8 +195,10 @@ class DoomSituation:
                 self._keys_seen[p.id] = (p.key, p.x, p.y)
 
 
-def _enemy(o: ObjectInfo, pose: Pose, distance: float, in_view: bool, columns: tuple[int, int] | None) -> Enemy:
+def _enemy(o: ObjectInfo, pose: Pose, distance: float, in_view: bool, columns: tuple[int, int] | None,
+           units: Units, fast: bool) -> Enemy:
     to_pilot = math.degrees(math.atan2(pose.y - o.y, pose.x - o.x))
+    kind = monster(o.name)
     return Enemy(
         id=o.id,
         kind=o.name,
@@ -210,8 +208,12 @@ def _enemy(o: ObjectInfo, pose: Pose, distance: float, in_view: bool, columns: t
         bearing_deg=relative_bearing(pose, o.x, o.y),
         in_view=in_view,
         faces_pilot=abs(wrap_deg(o.angle - to_pilot)) <= 45.0,
-        radius=MONSTER_RADIUS.get(o.name, 20.0),
+        radius=kind.radius,
         columns=columns,
+        speed=kind.pace(units.tics_per_second, fast),
+        reach=MELEE_RANGE + units.player_radius if kind.melee else 0.0,
+        melee_only=kind.attack == "melee",
+        hitscan=kind.attack == "hitscan",
     )
 
 
@@ -248,7 +250,8 @@ def _threat(o: ObjectInfo, pose: Pose, player_radius: float) -> Threat | None:
     if miss < 1e-6:  # dead centre: either side of its line will do
         mx, my = -o.vy, o.vx
     away = wrap_deg(math.degrees(math.atan2(my, mx)) - pose.angle_deg)
-    return Threat(o.id, o.name, math.hypot(rx, ry), relative_bearing(pose, o.x, o.y), t, miss, away)
+    return Threat(o.id, o.name, math.hypot(rx, ry), relative_bearing(pose, o.x, o.y), t, miss, away,
+                  speed=math.sqrt(speed2), radius=PROJECTILE_RADII.get(o.name, PROJECTILE_RADIUS))
 
 
 def _arms(v: dict[str, float]) -> list[Arm]:
