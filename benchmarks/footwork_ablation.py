@@ -11,6 +11,8 @@ Variants switch off, inside each worker process only, one part of the actuator's
   nostepfire    no firing while dodging or retreating;
   noacross      the dodge and the retreat free to step along an incoming projectile's line;
   nohalfturn    the dodge's and the retreat's step aimed from the heading now, not half-way through the turn;
+  nocover       no cover: the facts never hold a place the hitscanners shooting now could not see
+                (so the pilot is never sent back to one, nor retreats toward one);
   backpedal=M   everything on, backing off from an enemy within M metres instead of BACKPEDAL_WITHIN_M.
 Variants combine with `+` (`nostepfire+noacross`).
 The eye is off (it does not steer); the pipeline is deterministic per seed, so two variants on one
@@ -35,7 +37,7 @@ from pathlib import Path
 
 from vdsg.bench.table import death_from_summary
 
-VARIANTS = ("base", "nolead", "nobp", "nolead_nobp_nododgewall", "nomeleekeep", "nostepfire", "noacross", "nohalfturn")
+VARIANTS = ("base", "nolead", "nobp", "nolead_nobp_nododgewall", "nomeleekeep", "nostepfire", "noacross", "nohalfturn", "nocover")
 
 
 def _switch_off(variant: str) -> None:
@@ -56,6 +58,10 @@ def _switch_off(variant: str) -> None:
     if "nohalfturn" in variant:
         actuator.Actuator._step = lambda self, heading, turn: actuator.Motion(
             actuator._full(math.cos(math.radians(heading))), actuator._full(math.sin(math.radians(heading))), turn)
+    if "nocover" in variant:
+        import vdsg.cover as cover
+
+        cover.CoverMemory.cover_from = lambda self, pose, shooters: None
     for part in variant.split("+"):
         if part.startswith("backpedal="):
             actuator.BACKPEDAL_WITHIN_M = float(part.split("=", 1)[1])
@@ -76,6 +82,10 @@ def _episode(job: tuple[str, str, int, int]) -> tuple[int, str, float | None, st
 
 
 def _known(variant: str) -> bool:
+    if "nocover" in variant:
+        import vdsg.cover as cover
+
+        cover.CoverMemory.cover_from = lambda self, pose, shooters: None
     for part in variant.split("+"):
         if part.startswith("backpedal="):
             try:

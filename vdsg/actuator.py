@@ -317,6 +317,13 @@ class Actuator:
             return Motion(-1.0), "nothing in view", "backing away", "none"
         e = seen[0]
         target = f"away from {e.kind} #{e.id} {self.units.metres(e.distance):.1f} m"
+        if f.cover is not None and f.clearance:
+            # Back to where the enemies shooting now could not see the pilot, facing them.
+            to_cover = relative_bearing(f.pose, *f.cover)
+            heading = self._step_heading(f, to_cover)
+            if heading is not None:
+                motion = replace(self._step(heading, e.bearing_deg), trigger=self._can_shoot(f, e))
+                return motion, target, f"to cover {_side(to_cover)}", f"cover|enemy {e.id}"
         # Away or across, never toward it: with every such bearing closed, straight back as before.
         heading = self._step_heading(f, wrap_deg(e.bearing_deg + 180.0), floor=-0.1) if f.clearance else None
         if heading is None:

@@ -120,6 +120,9 @@ class Facts:
     wanted_weapons: tuple[int, ...] = ()  # pickup ids of guns worth fetching, nearest first
     resupply_ids: tuple[int, ...] = ()  # pickup ids that RESUPPLY may route to, nearest first
     clearance: tuple[float, ...] | None = None  # open ground along CLEARANCE_BEARINGS, up to a horizon
+    # A recent position from which every enemy in view that faces the pilot with a ranged attack was
+    # hidden (vdsg/cover.py): going back there breaks their line of sight. None: none known.
+    cover: tuple[float, float] | None = None
 
     @property
     def carried(self) -> frozenset[Weapon]:

@@ -3,7 +3,8 @@
 Fireballs: the dodge and the retreat step across an incoming projectile's line, never along it,
 and keep firing; the step is aimed from the heading half-way through the decision's turn. Demons:
 kept beyond their reach plus half a second of their walk, backed away from on the open side, and
-side-stepped (never walked into) when the ground behind is closed. DOOM's facts about its monster
+side-stepped (never walked into) when the ground behind is closed. Hitscanners: shot at by two at
+once (or by one while hurt), the pilot goes back to where they could not see it, firing. DOOM's facts about its monster
 kinds (pace, reach, attack) come from vdsg/doom/bestiary.py through the situation report.
 """
 
@@ -13,7 +14,9 @@ import math
 from dataclasses import replace
 
 from tests.runtime.test_actuator import DOOM_LIKE, M, admission_for, facts, open_all
+from vdsg.actors.rules import RuleActor
 from vdsg.actuator import ALONG_LINE_DEG, BACKPEDAL_WITHIN_M, MELEE_LEAD_S, Actuator, Motion
+from vdsg.cover import CoverMemory
 from vdsg.doom.adapter import UNITS, ObjectInfo
 from vdsg.doom.bestiary import MELEE_RANGE, monster
 from vdsg.doom.situation import _enemy, _threat
@@ -155,3 +158,36 @@ def test_doom_kinds_carry_their_pace_reach_and_attack() -> None:
     imp = of("DoomImp")
     assert not imp.hitscan and not imp.melee_only and imp.reach > 0.0
     assert replace(imp, speed=0.0).speed == 0.0
+
+
+# --- hitscanners: cover ----------------------------------------------------------------------------
+
+
+def zombie(distance_m: float, bearing_deg: float = 0.0, ident: int = 1, in_view: bool = True) -> Enemy:
+    return replace(foe("Zombieman", distance_m, bearing_deg, speed=70.0, hitscan=True), id=ident, in_view=in_view)
+
+
+def test_cover_is_the_last_place_the_shooters_were_hidden_from() -> None:
+    memory = CoverMemory(DOOM_LIKE)
+    memory.observe(10, Pose(0.0, 0.0, 0.0), [zombie(10.0, 0.0, in_view=False)])  # ahead, in the view, not seen
+    memory.observe(14, Pose(0.0, 100.0, 0.0), [zombie(10.0, -170.0, in_view=False)])  # behind: off-screen, not hidden
+    memory.observe(18, Pose(0.0, 200.0, 0.0), [zombie(10.0, 0.0)])
+    assert memory.cover_from(Pose(0.0, 200.0, 0.0), [zombie(10.0)]) == (0.0, 0.0)
+    assert memory.cover_from(Pose(0.0, 200.0, 0.0), [zombie(10.0), zombie(9.0, 5.0, ident=2)]) is None, \
+        "the second shooter was never seen hidden"
+    memory.observe(18 + int(5 * DOOM_LIKE.tics_per_second), Pose(0.0, 200.0, 0.0), [zombie(10.0)])
+    assert memory.cover_from(Pose(0.0, 200.0, 0.0), [zombie(10.0)]) is None, "older than it remembers"
+
+
+def test_two_hitscanners_facing_the_pilot_send_it_to_cover_with_its_gun_firing() -> None:
+    pair = [zombie(8.0, 0.0), zombie(9.0, 4.0, ident=2)]
+    f = replace(facts(enemies=pair, clearance=open_all()), cover=(-3.0 * M, 0.0))
+    actor = RuleActor(DOOM_LIKE)
+    assert Goal.RETREAT in actor.wanted(f) and "to cover" in actor.wanted(f)[Goal.RETREAT]
+    assert Goal.RETREAT not in actor.wanted(replace(f, cover=None)), "no cover known: it fights"
+    assert Goal.RETREAT not in actor.wanted(replace(f, enemies=(pair[0],))), "one, and unhurt: it fights"
+    out = Actuator(DOOM_LIKE).act(Goal.RETREAT, f, admission_for(Goal.RETREAT))
+    assert (out.motion.forward, out.motion.strafe) == (-1.0, 0.0) and out.motion.trigger
+    assert "to cover" in out.detail
+    imps = [replace(e, kind="DoomImp", hitscan=False) for e in pair]
+    assert Goal.RETREAT not in actor.wanted(replace(f, enemies=tuple(imps))), "projectiles are stepped across instead"

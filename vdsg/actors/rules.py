@@ -8,11 +8,12 @@ permitted goal. No fitted parameters; the only state is the time of the last hit
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 from vdsg.actors.base import Proposal
 from vdsg.engines.base import Units
-from vdsg.facts import Facts, best_health, suspects
+from vdsg.facts import Enemy, Facts, best_health, suspects
 from vdsg.spec import GOALS, PRIORITY, PRIORITY_SCORES, Goal
 
 WANTED_LIFT = 100.0  # larger than any gap between priority scores
@@ -35,6 +36,8 @@ class RuleThresholds:
     melee_within_m: float = 3.0  # with nothing but a melee weapon, engage only this close
     futile_after_s: float = 3.0  # engaging one enemy this long without a shot on target...
     futile_for_s: float = 10.0  # ...leaves it alone this long (a ledge or a window in the way)
+    outgunned_hurt_below: float = 0.5  # of full health: hit by one hitscanner in view, the pilot takes cover
+    outgunned_by: int = 2  # this many hitscanners in view facing the pilot: it takes cover whatever its health
 
 
 class RuleActor:
@@ -89,6 +92,10 @@ class RuleActor:
                 out[Goal.RETREAT] = f"{e.kind} {e.distance / m:.1f} m away, inside the {arm.weapon.name.lower()}'s blast"
             elif f.health < t.retreat_health_below * full and e.distance < 3 * m:
                 out[Goal.RETREAT] = f"health {f.health:.0f} with a {e.kind} {e.distance / m:.1f} m away"
+            elif f.cover is not None:
+                reason = self._outgunned(f, seen)
+                if reason:
+                    out[Goal.RETREAT] = reason
 
         soon = [x for x in f.threats if x.eta_tics <= t.dodge_within_s * u.tics_per_second]
         if soon:
@@ -122,6 +129,21 @@ class RuleActor:
 
         out[Goal.EXPLORE] = "nothing more pressing: making progress through the map"
         return out
+
+    def _outgunned(self, f: Facts, seen: tuple[Enemy, ...]) -> str | None:
+        """Why the pilot should break the hitscanners' line of sight (cover is known), or None: shot at
+        by `outgunned_by` hitscanners in view at once, or by one while hurt and just hit. Hitscan
+        cannot be stepped away from: only cover stops it."""
+        t, u = self.t, self.units
+        shooting = [e for e in seen if e.hitscan and e.faces_pilot]
+        recently_hit = self._last_hit_tic is not None and f.tic - self._last_hit_tic <= t.search_after_hit_s * u.tics_per_second
+        hurt = f.health < t.outgunned_hurt_below * u.full_health and recently_hit
+        if not shooting or (len(shooting) < t.outgunned_by and not hurt):
+            return None
+        x, y = f.cover or (f.pose.x, f.pose.y)
+        away = math.hypot(x - f.pose.x, y - f.pose.y) / u.units_per_metre
+        kinds = ", ".join(sorted({e.kind for e in shooting}))
+        return f"shot at by {len(shooting)} in view ({kinds}), health {f.health:.0f}: to cover {away:.1f} m away"
 
     def _is_futile(self, enemy_id: int, tic: int) -> bool:
         return self._futile.get(enemy_id, -1) > tic

@@ -13,6 +13,7 @@ from typing import Callable, Protocol
 
 import numpy as np
 
+from vdsg.cover import CoverMemory
 from vdsg.engines.base import Observation, Pose, Units
 from vdsg.doom.adapter import DoomDetail, ObjectInfo
 from vdsg.doom.bestiary import MELEE_RANGE, PROJECTILE_RADII, monster
@@ -97,6 +98,7 @@ class DoomSituation:
     _keys_held: set[str] = field(default_factory=set)
     _keys_seen: dict[int, tuple[str, float, float]] = field(default_factory=dict)
     _reachable: Callable[[int], bool] | None = None
+    _cover: CoverMemory | None = None
 
     def set_reachability(self, reachable: Callable[[int], bool] | None) -> None:
         """The navigator's answer to "is this pickup (by id) still within reach?" (None: assume so)."""
@@ -135,6 +137,11 @@ class DoomSituation:
         if self.ground is not None:
             clearance = self.ground.rooms(pose, CLEARANCE_BEARINGS, max(self.clearance_m, self.retreat_room_m) * m)
         behind = clearance is not None and clearance[CLEARANCE_BEARINGS.index(180.0)] >= self.retreat_room_m * m
+        if self._cover is None:
+            self._cover = CoverMemory(self.units)
+        shooters = [e for e in enemies if e.in_view and e.faces_pilot and not e.melee_only]
+        cover = self._cover.cover_from(pose, shooters)
+        self._cover.observe(obs.tic, pose, enemies)
         return Facts(
             tic=obs.tic,
             pose=pose,
@@ -154,6 +161,7 @@ class DoomSituation:
             wanted_weapons=self._wanted_weapons(pickups, carried),
             resupply_ids=self._resupply(pickups, v, carried),
             clearance=clearance,
+            cover=cover,
         )
 
     # --- what is worth fetching ----------------------------------------------------------------
