@@ -28,6 +28,8 @@ MELEE_LEAD_S = 0.5
 # A step within this angle of a projectile's line counts as a step along it (the eight bearings
 # are 45° apart: one pair of them lies within 22.5° of any line).
 ALONG_LINE_DEG = 22.5
+# A step within this angle of an enemy's bearing is a step toward it.
+TOWARD_DEG = 50.0
 
 
 @dataclass(frozen=True)
@@ -259,18 +261,24 @@ class Actuator:
         """The clearance bearing to step along: as near `want_deg` as the open ground allows, and
         never along the line of a projectile on its way while any other bearing is open.
 
-        Each bearing scores cos(its angle to `want_deg`) times the share of a step the ground allows;
-        a bearing along a projectile's line scores below every other. None when no bearing has room
-        for a step or every bearing scores at or below `floor`.
+        Each bearing scores cos(its angle to `want_deg`); a bearing along a projectile's line, or
+        toward an enemy in view near enough to strike at arm's length soon, scores below every other.
+        None when no bearing has room for a step or every bearing scores at or below `floor`.
         """
         need = 2.0 * self.units.player_radius
         along = math.cos(math.radians(ALONG_LINE_DEG))
+        toward = math.cos(math.radians(TOWARD_DEG))
+        m = self.units.units_per_metre
+        close = [e for e in f.visible_enemies()
+                 if e.reach > 0 and e.distance < max(self._keep_away(e), BACKPEDAL_WITHIN_M * m)]
         best, score = None, -math.inf
         for bearing, room in zip(CLEARANCE_BEARINGS, f.clearance or ()):
             if room < need:
                 continue
             s = math.cos(math.radians(bearing - want_deg))
             if any(t.along_line(bearing) > along for t in f.threats):
+                s -= 3.0
+            if any(math.cos(math.radians(bearing - e.bearing_deg)) > toward for e in close):
                 s -= 3.0
             if s > score:
                 best, score = bearing, s

@@ -191,3 +191,15 @@ def test_two_hitscanners_facing_the_pilot_send_it_to_cover_with_its_gun_firing()
     assert "to cover" in out.detail
     imps = [replace(e, kind="DoomImp", hitscan=False) for e in pair]
     assert Goal.RETREAT not in actor.wanted(replace(f, enemies=tuple(imps))), "projectiles are stepped across instead"
+
+
+def test_the_dodge_never_steps_toward_a_demon_at_hand() -> None:
+    """A fireball from the right (its away side is straight ahead) with a Demon 2 m ahead: the step
+    that leaves the line fastest would walk into the Demon; the dodge goes back and aside instead."""
+    t = Threat(9, "DoomImpBall", 6.0 * M, -90.0, eta_tics=10.0, miss_distance=0.0, away_bearing_deg=0.0,
+               speed=10.0, radius=6.0)
+    out = Actuator(DOOM_LIKE).act(Goal.DODGE, facts(enemies=[demon(2.0)], threats=[t], clearance=open_all()),
+                                  admission_for(Goal.DODGE))
+    assert out.motion.forward <= 0.0
+    alone = Actuator(DOOM_LIKE).act(Goal.DODGE, facts(threats=[t], clearance=open_all()), admission_for(Goal.DODGE))
+    assert alone.motion.forward > 0.0, "with nothing at hand, ahead leaves the line fastest"
