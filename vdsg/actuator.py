@@ -184,7 +184,8 @@ class Actuator:
         aim_tolerance = max(1.0, math.degrees(math.atan2(0.7 * e.radius, max(e.distance, 1.0))))
         aimed = abs(e.bearing_deg) <= aim_tolerance
         in_hand = next((a for a in f.arms if a.weapon == f.in_hand), None)
-        melee = in_hand is not None and in_hand.melee_range is not None
+        # A gun on its way up is fought as a gun (not walked into the enemy with the fist still up).
+        melee = in_hand is not None and in_hand.melee_range is not None and (arm is None or arm.melee_range is not None)
         fire = aimed and f.weapon_ready and select is None and in_hand is not None and in_hand.usable
         motion, how = self._footwork(f, e, melee, in_hand)
         # Aim where the enemy will be seen from where this decision's movement takes the pilot.

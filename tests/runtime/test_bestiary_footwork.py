@@ -223,3 +223,22 @@ def test_a_near_projectile_thrower_facing_the_pilot_is_strafed_against_not_stood
     far = replace(imp, x=imp.x * 3, distance=imp.distance * 3)
     out = Actuator(DOOM_LIKE).act(Goal.ATTACK, facts(enemies=[far], clearance=open_all()), admission_for(Goal.ATTACK))
     assert not out.motion.moving, "farther, a dodge is in time: it stands to shoot"
+
+
+def test_a_demon_at_hand_is_never_left_alone_as_futile() -> None:
+    actor = RuleActor(DOOM_LIKE)
+    near, far = demon(2.0), replace(demon(12.0), id=2)
+    actor._futile[near.id] = actor._futile[far.id] = 10_000
+    assert Goal.ATTACK in actor.wanted(facts(enemies=[near]))
+    assert Goal.ATTACK not in actor.wanted(facts(enemies=[far])), "far off, the futile rule still holds"
+
+
+def test_with_the_fist_up_and_the_pistol_coming_the_demon_is_backed_from_not_walked_into() -> None:
+    from vdsg.facts import Arm
+    from vdsg.spec import Weapon
+
+    fist = Arm(Weapon.FIST, None, rank=8, melee_range=64.0)
+    pistol = Arm(Weapon.PISTOL, 50, rank=6, capacity=200)
+    f = replace(facts(enemies=[demon(2.0)], clearance=open_all(), arms=(fist, pistol)), arms=(pistol, fist))
+    out = Actuator(DOOM_LIKE).act(Goal.ATTACK, f, admission_for(Goal.ATTACK))
+    assert out.motion.select_slot == 2 and out.motion.forward < 0.0

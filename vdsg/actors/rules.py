@@ -36,6 +36,7 @@ class RuleThresholds:
     melee_within_m: float = 3.0  # with nothing but a melee weapon, engage only this close
     futile_after_s: float = 3.0  # engaging one enemy this long without a shot on target...
     futile_for_s: float = 10.0  # ...leaves it alone this long (a ledge or a window in the way)
+    strike_lead_s: float = 0.5  # an enemy that reaches arm's length within this is never left alone as futile
     outgunned_hurt_below: float = 0.5  # of full health: hit by one hitscanner in view, the pilot takes cover
     outgunned_by: int = 2  # this many hitscanners in view facing the pilot: it takes cover whatever its health
 
@@ -105,7 +106,8 @@ class RuleActor:
 
         ranged = any(a.usable and a.melee_range is None for a in f.arms)
         reach = (t.engage_within_m if ranged else t.melee_within_m) * m
-        worth = [e for e in seen if (e.distance <= reach or (ranged and e.faces_pilot)) and not self._is_futile(e.id, f.tic)]
+        worth = [e for e in seen if (e.distance <= reach or (ranged and e.faces_pilot))
+                 and (not self._is_futile(e.id, f.tic) or self._strikes_soon(e))]
         if worth and any(a.usable for a in f.arms):
             e = worth[0]
             self._track_engagement(e.id, f)
@@ -144,6 +146,10 @@ class RuleActor:
         away = math.hypot(x - f.pose.x, y - f.pose.y) / u.units_per_metre
         kinds = ", ".join(sorted({e.kind for e in shooting}))
         return f"shot at by {len(shooting)} in view ({kinds}), health {f.health:.0f}: to cover {away:.1f} m away"
+
+    def _strikes_soon(self, e: Enemy) -> bool:
+        """It can strike at arm's length within strike_lead_s: whatever stood in the way before, it is here now."""
+        return e.reach > 0 and e.distance < e.reach + e.speed * self.t.strike_lead_s
 
     def _is_futile(self, enemy_id: int, tic: int) -> bool:
         return self._futile.get(enemy_id, -1) > tic
