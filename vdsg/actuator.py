@@ -208,12 +208,15 @@ class Actuator:
             if e.distance > (in_hand.melee_range or 0) + e.radius:
                 return Motion(1.0), ""
             return Motion(), ""
-        if e.melee_only and e.speed > 0 and f.clearance and e.distance < self._keep_away(e):
-            # Back away from where it comes from, on the open side; across its path when the
-            # ground behind is closed (never into a wall with it at arm's length).
-            heading = self._step_heading(f, wrap_deg(e.bearing_deg + 180.0), floor=-0.1)
+        # Any melee-only enemy in view inside its keep-away, not only the one aimed at.
+        pressing = [x for x in f.visible_enemies() if x.melee_only and x.speed > 0 and x.distance < self._keep_away(x)]
+        if pressing and f.clearance:
+            # Back away from where the nearest comes from, on the open side; across its path when
+            # the ground behind is closed (never into a wall with it at arm's length).
+            near = min(pressing, key=lambda x: x.distance - self._keep_away(x))
+            heading = self._step_heading(f, wrap_deg(near.bearing_deg + 180.0), floor=-0.1)
             if heading is not None:
-                return self._step(heading, self._lead(f, e)), ", keeping out of its reach"
+                return self._step(heading, self._lead(f, e)), f", keeping out of the {near.kind}'s reach"
         if e.missile_speed > 0 and e.faces_pilot and f.clearance and e.distance < e.missile_speed * STRAFE_LEAD_S \
                 and e.distance >= BACKPEDAL_WITHIN_M * m:
             # Across its line of fire, one way until the ground there closes, then the other.

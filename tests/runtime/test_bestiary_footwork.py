@@ -129,7 +129,7 @@ def test_a_demon_is_kept_beyond_its_reach_plus_half_a_second_of_its_walk() -> No
     out = Actuator(DOOM_LIKE).act(Goal.ATTACK, facts(enemies=[demon(near)], clearance=open_all()),
                                   admission_for(Goal.ATTACK))
     assert out.motion.forward < 0.0 and out.motion.trigger
-    assert "out of its reach" in out.detail
+    assert "out of the Demon's reach" in out.detail
     imp = foe("DoomImp", near, 0.0, speed=93.0, reach=DEMON_REACH)
     stand = Actuator(DOOM_LIKE).act(Goal.ATTACK, facts(enemies=[imp], clearance=open_all()), admission_for(Goal.ATTACK))
     assert not stand.motion.moving, "an imp as far is fought standing, as before"
@@ -142,7 +142,7 @@ def test_a_demon_with_a_wall_behind_the_pilot_is_side_stepped_not_walked_into() 
     out = Actuator(DOOM_LIKE).act(Goal.ATTACK, facts(enemies=[demon(2.0)], clearance=walled(135.0, 180.0, -135.0)),
                                   admission_for(Goal.ATTACK))
     assert out.motion.forward <= 0.0 and out.motion.strafe != 0.0
-    assert "out of its reach" in out.detail
+    assert "out of the Demon's reach" in out.detail
 
 
 def test_doom_kinds_carry_their_pace_reach_and_attack() -> None:
@@ -242,3 +242,10 @@ def test_with_the_fist_up_and_the_pistol_coming_the_demon_is_backed_from_not_wal
     f = replace(facts(enemies=[demon(2.0)], clearance=open_all(), arms=(fist, pistol)), arms=(pistol, fist))
     out = Actuator(DOOM_LIKE).act(Goal.ATTACK, f, admission_for(Goal.ATTACK))
     assert out.motion.select_slot == 2 and out.motion.forward < 0.0
+
+
+def test_a_demon_closing_in_is_kept_off_while_another_enemy_is_aimed_at() -> None:
+    zed = zombie(2.0, 30.0, ident=2)  # nearer: the one aimed at
+    out = Actuator(DOOM_LIKE).act(Goal.ATTACK, facts(enemies=[zed, demon(3.5, -10.0)], clearance=open_all()),
+                                  admission_for(Goal.ATTACK))
+    assert "Demon's reach" in out.detail and out.motion.forward < 0.0
