@@ -1,7 +1,8 @@
 """α(goal, F, route, stuck): the buttons that carry out a goal — unmasked by design (docs/design.md §3).
 
-Each goal has one behaviour: ATTACK aims and fires the best permitted weapon; DODGE strafes off
-a projectile's line; RETREAT backs away facing the enemy; HEAL and RESUPPLY go to the pickup;
+Each goal has one behaviour: ATTACK aims and fires the best permitted weapon; DODGE steps across
+a projectile's line, firing; RETREAT backs away facing the enemy (to cover from hit-scanners when
+there is one), firing, never along an incoming projectile's line; HEAL and RESUPPLY go to the pickup;
 SEARCH turns toward the enemy most likely responsible; EXPLORE follows the route. The actuator
 reads the orders' removal mask only to *prefer* what is permitted (a weapon whose select is not
 removed); the spec's mask, applied after it, is what enforces the orders.
