@@ -11,7 +11,6 @@ Variants switch off, inside each worker process only, one part of the actuator's
   nostepfire    no firing while dodging or retreating;
   noacross      the dodge and the retreat free to step along an incoming projectile's line;
   nohalfturn    the dodge's and the retreat's step aimed from the heading now, not half-way through the turn;
-  nostrafe      no strafing across a near projectile thrower's line of fire;
   nocover       no cover: the facts never hold a place the hitscanners shooting now could not see
                 (so the pilot is never sent back to one, nor retreats toward one);
   backpedal=M   everything on, backing off from an enemy within M metres instead of BACKPEDAL_WITHIN_M.
@@ -38,7 +37,7 @@ from pathlib import Path
 
 from vdsg.bench.table import death_from_summary
 
-VARIANTS = ("base", "nolead", "nobp", "nolead_nobp_nododgewall", "nomeleekeep", "nostepfire", "noacross", "nohalfturn", "nocover", "nostrafe")
+VARIANTS = ("base", "nolead", "nobp", "nolead_nobp_nododgewall", "nomeleekeep", "nostepfire", "noacross", "nohalfturn", "nocover")
 
 
 def _switch_off(variant: str) -> None:
@@ -59,8 +58,6 @@ def _switch_off(variant: str) -> None:
     if "nohalfturn" in variant:
         actuator.Actuator._step = lambda self, heading, turn: actuator.Motion(
             actuator._full(math.cos(math.radians(heading))), actuator._full(math.sin(math.radians(heading))), turn)
-    if "nostrafe" in variant:
-        actuator.STRAFE_LEAD_S = 0.0
     if "nocover" in variant:
         import vdsg.cover as cover
 
@@ -85,8 +82,6 @@ def _episode(job: tuple[str, str, int, int]) -> tuple[int, str, float | None, st
 
 
 def _known(variant: str) -> bool:
-    if "nostrafe" in variant:
-        actuator.STRAFE_LEAD_S = 0.0
     if "nocover" in variant:
         import vdsg.cover as cover
 

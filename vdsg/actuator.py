@@ -29,10 +29,6 @@ MELEE_LEAD_S = 0.5
 # A step within this angle of a projectile's line counts as a step along it (the eight bearings
 # are 45° apart: one pair of them lies within 22.5° of any line).
 ALONG_LINE_DEG = 22.5
-# A projectile thrower facing the pilot nearer than its projectile flies in this long is strafed
-# against: a projectile launched from there arrives before a dodge (one decision to see it, then
-# the step's own ramp) could leave its line, so the pilot is already moving across it.
-STRAFE_LEAD_S = 0.3
 # A step within this angle of an enemy's bearing is a step toward it.
 TOWARD_DEG = 50.0
 
@@ -128,12 +124,10 @@ class Actuator:
         self.escape = escape
         self._dodge_side = 1.0
         self._scan_side = 1.0
-        self._strafe_side = 1.0
         self._last_pose = None
 
     def reset(self) -> None:
         self._dodge_side = 1.0
-        self._strafe_side = 1.0
         self._scan_side = 1.0
         self._last_pose = None
         self._pausing = False
@@ -218,14 +212,6 @@ class Actuator:
             heading = self._step_heading(f, wrap_deg(near.bearing_deg + 180.0), floor=-0.1)
             if heading is not None:
                 return self._step(heading, self._lead(f, e)), f", keeping out of the {near.kind}'s reach"
-        if e.missile_speed > 0 and e.faces_pilot and f.clearance and e.distance < e.missile_speed * STRAFE_LEAD_S \
-                and e.distance >= BACKPEDAL_WITHIN_M * m:
-            # Across its line of fire, one way until the ground there closes, then the other.
-            for side in (self._strafe_side, -self._strafe_side):
-                heading = self._step_heading(f, wrap_deg(e.bearing_deg + 90.0 * side), floor=0.5)
-                if heading is not None:
-                    self._strafe_side = side
-                    return self._step(heading, self._lead(f, e)), ", strafing across its line of fire"
         if e.distance < BACKPEDAL_WITHIN_M * m and f.clearance:
             # Straight back where the ground is open; with a wall behind, back away on the open
             # side, as the dodge chooses its step (cornered at arm's length is how imps kill).

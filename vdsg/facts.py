@@ -44,7 +44,6 @@ class Enemy:
     reach: float = 0.0  # how close its melee attack lands, centre to centre (0: it has none)
     melee_only: bool = False  # it hurts only at arm's length (it has no ranged attack)
     hitscan: bool = False  # its ranged attack hits at once (no projectile to step away from)
-    missile_speed: float = 0.0  # how fast the projectile it throws flies, length units per second (0: none)
 
 
 @dataclass(frozen=True)

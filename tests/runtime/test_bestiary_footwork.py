@@ -15,7 +15,7 @@ from dataclasses import replace
 
 from tests.runtime.test_actuator import DOOM_LIKE, M, admission_for, facts, open_all
 from vdsg.actors.rules import RuleActor
-from vdsg.actuator import ALONG_LINE_DEG, BACKPEDAL_WITHIN_M, MELEE_LEAD_S, STRAFE_LEAD_S, Actuator, Motion
+from vdsg.actuator import ALONG_LINE_DEG, BACKPEDAL_WITHIN_M, MELEE_LEAD_S, Actuator, Motion
 from vdsg.cover import CoverMemory
 from vdsg.doom.adapter import UNITS, ObjectInfo
 from vdsg.doom.bestiary import MELEE_RANGE, monster
@@ -157,8 +157,6 @@ def test_doom_kinds_carry_their_pace_reach_and_attack() -> None:
     assert z.hitscan and not z.melee_only and z.reach == 0.0 and of("Zombieman", fast=True).speed == z.speed
     imp = of("DoomImp")
     assert not imp.hitscan and not imp.melee_only and imp.reach > 0.0
-    assert imp.missile_speed == 10 * UNITS.tics_per_second and of("DoomImp", fast=True).missile_speed == 2 * imp.missile_speed
-    assert z.missile_speed == 0.0 and d.missile_speed == 0.0
     assert replace(imp, speed=0.0).speed == 0.0
 
 
@@ -205,24 +203,6 @@ def test_the_dodge_never_steps_toward_a_demon_at_hand() -> None:
     assert out.motion.forward <= 0.0
     alone = Actuator(DOOM_LIKE).act(Goal.DODGE, facts(threats=[t], clearance=open_all()), admission_for(Goal.DODGE))
     assert alone.motion.forward > 0.0, "with nothing at hand, ahead leaves the line fastest"
-
-
-def test_a_near_projectile_thrower_facing_the_pilot_is_strafed_against_not_stood_before() -> None:
-    """An imp whose fireball would arrive before a dodge could leave its line: the pilot moves across
-    its line of fire while shooting, and turns the other way when the ground on that side closes."""
-    pace = 20.0 * DOOM_LIKE.tics_per_second  # a fast fireball, map units per second
-    near_m = (BACKPEDAL_WITHIN_M * M + pace * STRAFE_LEAD_S) / 2 / M
-    imp = foe("DoomImp", near_m, 0.0, speed=93.0, reach=DEMON_REACH, missile_speed=pace)
-    act = Actuator(DOOM_LIKE)
-    out = act.act(Goal.ATTACK, facts(enemies=[imp], clearance=open_all()), admission_for(Goal.ATTACK))
-    assert out.motion.strafe != 0.0 and out.motion.forward == 0.0 and out.motion.trigger
-    side = out.motion.strafe
-    closed = walled(90.0 * side, 45.0 * side, 135.0 * side)
-    out = act.act(Goal.ATTACK, facts(enemies=[imp], clearance=closed), admission_for(Goal.ATTACK))
-    assert out.motion.strafe == -side
-    far = replace(imp, x=imp.x * 3, distance=imp.distance * 3)
-    out = Actuator(DOOM_LIKE).act(Goal.ATTACK, facts(enemies=[far], clearance=open_all()), admission_for(Goal.ATTACK))
-    assert not out.motion.moving, "farther, a dodge is in time: it stands to shoot"
 
 
 def test_a_demon_at_hand_is_never_left_alone_as_futile() -> None:

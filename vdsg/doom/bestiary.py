@@ -5,7 +5,6 @@ info.c values): a monster walks `speed` map units per step of its walk animation
 `step_tics` tics (half as many for the kinds marked fast when the skill has fast monsters, as
 ZDoom's `Fast` state flag does: Nightmare, skill 5). A melee attack lands when the target's centre
 is within 44 units plus the target's radius (P_CheckMeleeRange with the default melee range, 64 − 20).
-A projectile flies `missile` units per tic (`fast_missile` with fast monsters, ZDoom's FastSpeed).
 """
 
 from __future__ import annotations
@@ -23,17 +22,11 @@ class MonsterKind:
     attack: str  # "hitscan", "projectile", "melee" (melee only), "charge" (a lost soul's flight)
     melee: bool = False  # it also bites or claws at arm's length
     fast_steps: bool = False  # its walk steps halve with fast monsters
-    missile: float = 0.0  # its projectile's speed, map units per tic
-    fast_missile: float = 0.0  # the same with fast monsters (0: unchanged)
 
     def pace(self, tics_per_second: float, fast: bool) -> float:
         """How fast it walks, map units per second."""
         tics = self.step_tics / 2 if fast and self.fast_steps else self.step_tics
         return self.speed * tics_per_second / tics
-
-    def missile_pace(self, tics_per_second: float, fast: bool) -> float:
-        """How fast its projectile flies, map units per second (0: it throws none)."""
-        return (self.fast_missile if fast and self.fast_missile else self.missile) * tics_per_second
 
 
 MONSTERS: dict[str, MonsterKind] = {
@@ -42,22 +35,22 @@ MONSTERS: dict[str, MonsterKind] = {
     "ChaingunGuy": MonsterKind(20, 8, 3, "hitscan"),
     "WolfensteinSS": MonsterKind(20, 8, 3, "hitscan"),
     "SpiderMastermind": MonsterKind(128, 12, 3, "hitscan"),
-    "DoomImp": MonsterKind(20, 8, 3, "projectile", melee=True, missile=10, fast_missile=20),
+    "DoomImp": MonsterKind(20, 8, 3, "projectile", melee=True),
     "Demon": MonsterKind(30, 10, 2, "melee", melee=True, fast_steps=True),
     "Spectre": MonsterKind(30, 10, 2, "melee", melee=True, fast_steps=True),
     "LostSoul": MonsterKind(16, 8, 6, "charge"),
-    "Cacodemon": MonsterKind(31, 8, 3, "projectile", melee=True, missile=10, fast_missile=20),
+    "Cacodemon": MonsterKind(31, 8, 3, "projectile", melee=True),
     "PainElemental": MonsterKind(31, 8, 3, "projectile"),
-    "BaronOfHell": MonsterKind(24, 8, 3, "projectile", melee=True, missile=15, fast_missile=20),
-    "HellKnight": MonsterKind(24, 8, 3, "projectile", melee=True, missile=15, fast_missile=20),
-    "Revenant": MonsterKind(20, 10, 2, "projectile", melee=True, missile=10),
-    "Fatso": MonsterKind(48, 8, 4, "projectile", missile=20),
-    "Arachnotron": MonsterKind(64, 12, 3, "projectile", missile=25),
+    "BaronOfHell": MonsterKind(24, 8, 3, "projectile", melee=True),
+    "HellKnight": MonsterKind(24, 8, 3, "projectile", melee=True),
+    "Revenant": MonsterKind(20, 10, 2, "projectile", melee=True),
+    "Fatso": MonsterKind(48, 8, 4, "projectile"),
+    "Arachnotron": MonsterKind(64, 12, 3, "projectile"),
     "Archvile": MonsterKind(20, 15, 2, "projectile"),
-    "Cyberdemon": MonsterKind(40, 16, 3, "projectile", missile=20),
+    "Cyberdemon": MonsterKind(40, 16, 3, "projectile"),
     "CommanderKeen": MonsterKind(16, 0, 1, "none"),
 }
-UNKNOWN_MONSTER = MonsterKind(20, 8, 3, "projectile", missile=10, fast_missile=20)  # a PWAD's own class: an imp's size and pace
+UNKNOWN_MONSTER = MonsterKind(20, 8, 3, "projectile")  # a PWAD's own class: an imp's size and pace
 
 # Projectiles' radii (their actor definitions); one not listed is taken at PROJECTILE_RADIUS.
 PROJECTILE_RADII: dict[str, float] = {

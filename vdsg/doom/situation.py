@@ -222,7 +222,6 @@ def _enemy(o: ObjectInfo, pose: Pose, distance: float, in_view: bool, columns: t
         reach=MELEE_RANGE + units.player_radius if kind.melee else 0.0,
         melee_only=kind.attack == "melee",
         hitscan=kind.attack == "hitscan",
-        missile_speed=kind.missile_pace(units.tics_per_second, fast),
     )
 
 
