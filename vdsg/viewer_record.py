@@ -234,21 +234,14 @@ class RecordLog(RerunLog):
     def _send_words(self, run: RecordedRun, index) -> None:
         rr, rec = self._rr, self._rec
         goal_text, goal_level, pages = [], [], []
-        order_rows, order_text, order_level = [], [], []
         hit_rows, hit_text = [], []
-        last_goal, receipts = None, {}
+        last_goal = None
+        order_rows, order_text, order_level = _receipt_changes(d.receipts for d in run.decisions)
         for i, (d, raw) in enumerate(zip(run.decisions, run.raw)):
             target = " ".join(x for x in (d.target, d.route) if x)
             goal_text.append(f"{d.goal}: {d.reason}" + (f"; {target}" if target else ""))
             goal_level.append("INFO" if d.goal != last_goal else "DEBUG")
             last_goal = d.goal
-            for r in d.receipts:
-                state = (r.status, r.reason)
-                if receipts.get(r.order) != state:
-                    receipts[r.order] = state
-                    order_rows.append(i)
-                    order_text.append(f"`{r.order}` {r.status}" + (f": {r.reason}" if r.reason else ""))
-                    order_level.append("INFO" if r.status == "in force" else "WARN")
             if d.damage:
                 hit_rows.append(i)
                 hit_text.append(f"{_number(d.damage.get('amount'))} damage from {d.damage.get('source', 'unattributed')}"
@@ -316,15 +309,7 @@ class RecordLog(RerunLog):
         for name in BOOLEAN_ATOMS:
             rec.send_columns(f"atoms/{name}", indexes=index(), columns=rr.Scalars.columns(
                 scalars=np.array([float(bool(getattr(a.atoms, name))) for a in lines], dtype=np.float64)))
-        order_rows, order_text, order_level, receipts = [], [], [], {}
-        for i, a in enumerate(lines):
-            for r in a.receipts:
-                state = (r.status, r.reason)
-                if receipts.get(r.order) != state:
-                    receipts[r.order] = state
-                    order_rows.append(i)
-                    order_text.append(f"`{r.order}` {r.status}" + (f": {r.reason}" if r.reason else ""))
-                    order_level.append("INFO" if r.status == "in force" else "WARN")
+        order_rows, order_text, order_level = _receipt_changes(a.receipts for a in lines)
         if order_rows:
             rec.send_columns("log/orders", indexes=index(np.array(order_rows)),
                              columns=rr.TextLog.columns(text=order_text, level=order_level))
@@ -389,3 +374,18 @@ def record_to_rrd(run: RecordedRun, out: Path) -> Viewed:
 # What a Gymnasium wrapper's record does not hold, said by `vdsg view` and `vdsg report`.
 BUTTON_LEVEL_LACKS = ("a Gymnasium wrapper's record holds button-level steps, not decisions: no pose, goal, "
                       "vitals or ammunition, so no map, trail, goal timeline or vitals are drawn")
+
+
+def _receipt_changes(receipts_by_row) -> tuple[list[int], list[str], list[str]]:
+    """The rows where an order's receipt changed (its status or reason), each as a log line and
+    its level: `in force` is INFO, anything else WARN."""
+    rows, text, level, last = [], [], [], {}
+    for i, receipts in enumerate(receipts_by_row):
+        for r in receipts:
+            state = (r.status, r.reason)
+            if last.get(r.order) != state:
+                last[r.order] = state
+                rows.append(i)
+                text.append(f"`{r.order}` {r.status}" + (f": {r.reason}" if r.reason else ""))
+                level.append("INFO" if r.status == "in force" else "WARN")
+    return rows, text, level
