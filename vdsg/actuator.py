@@ -190,8 +190,7 @@ class Actuator:
         select = None
         if arm is not None and arm.weapon != f.in_hand:
             select = SLOT_OF[arm.weapon]
-        aim_tolerance = max(1.0, math.degrees(math.atan2(0.7 * e.radius, max(e.distance, 1.0))))
-        aimed = abs(e.bearing_deg) <= aim_tolerance
+        aimed = _aimed_at(e)
         in_hand = next((a for a in f.arms if a.weapon == f.in_hand), None)
         # A gun on its way up is fought as a gun (not walked into the enemy with the fist still up).
         melee = in_hand is not None and in_hand.melee_range is not None and (arm is None or arm.melee_range is not None)
@@ -317,8 +316,7 @@ class Actuator:
         in_hand = next((a for a in f.arms if a.weapon == f.in_hand), None)
         if in_hand is None or not in_hand.usable or in_hand.melee_range is not None or e.distance < in_hand.min_range:
             return False
-        aim_tolerance = max(1.0, math.degrees(math.atan2(0.7 * e.radius, max(e.distance, 1.0))))
-        return abs(e.bearing_deg) <= aim_tolerance
+        return _aimed_at(e)
 
     def _dodge_heading(self, f: Facts, away_deg: float) -> float:
         """The bearing to step along: off the projectile's line, where the ground is open.
@@ -455,6 +453,13 @@ class Actuator:
             return self._dodge_side
         half = len(profile) // 2
         return 1.0 if sum(profile[:half]) >= sum(profile[half:]) else -1.0
+
+
+def _aimed_at(e: Enemy) -> bool:
+    """The enemy is within the aim: its bearing inside the angle 70% of its radius makes at its
+    distance (at least a degree)."""
+    tolerance = max(1.0, math.degrees(math.atan2(0.7 * e.radius, max(e.distance, 1.0))))
+    return abs(e.bearing_deg) <= tolerance
 
 
 def _full(component: float) -> float:

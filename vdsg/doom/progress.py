@@ -103,12 +103,14 @@ class PlanProgress:
                     other.skipped = False
 
     def _note_use(self, x: float, y: float) -> None:
-        """Mark the done steps whose sectors the pilot stands in."""
-        here = self.dg.sector_at(x, y)
-        if here is None:
+        """Mark the done steps whose sectors the pilot stands in (the sector is looked up only
+        while some done step with sectors is not yet marked)."""
+        open_ = [state for state in self.states if state.done and not state.entered and state.step.sectors]
+        if not open_:
             return
-        for state in self.states:
-            if state.done and not state.entered and here in state.step.sectors:
+        here = self.dg.sector_at(x, y)
+        for state in open_:
+            if here is not None and here in state.step.sectors:
                 state.entered = True
 
     def _undo_returned(self) -> None:
