@@ -245,12 +245,12 @@ class Navigator:
             return False
         # The same door or lift overran within the watchdog's window: no second full wait.
         self._holding = None
-        self._overran_before = self._overran.get(holds_for, self.decision)
+        overran_before = self._overran.get(holds_for, self.decision)
         self._overran[holds_for] = self.decision
         self.waits_given_up += 1
         doing = self.source.way(ahead)[1] if self.source.way(ahead) else ahead.mode
         why = (f"held position {waited} decisions {doing} (its cycle: {limit})" if waited >= limit else
-               f"{doing} again, {self.decision - self._overran_before} decisions after it last overran")
+               f"{doing} again, {self.decision - overran_before} decisions after it last overran")
         beyond = getattr(ahead, "beyond", None)
         # The cell past the move that did not come true is blocked even on a door or a lift: it
         # was waited for a whole cycle (forgotten, as every learned block, when nothing is left).
