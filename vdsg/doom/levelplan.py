@@ -33,6 +33,7 @@ from vdsg.doom.doors import USE_MARGIN, stand_place
 from vdsg.doom.grid import DOOM_FRICTION, DOOM_RUN_THRUST, doom_body
 from vdsg.doom.machinery import Machinery, Mechanism
 from vdsg.doom.regions import Regions
+from vdsg.doom.targets import cells_to_take
 from vdsg.doom.wad import DoomMap
 from vdsg.navigator.geometry import compass
 
@@ -122,7 +123,7 @@ class LevelPlanner:
         grid, body = self.regions.grid, self.regions.body
         out: list[_Action] = []
         for key in self.machinery.keys:
-            cells = tuple(self.regions.nearest_free(key.x, key.y, within=1))
+            cells = self._take_cells(key.x, key.y)
             out.append(_Action("key", None, key.colour, key.thing, cells, None, (key.x, key.y)))
         for mech in self.machinery.mechanisms.values():
             row = mech.special
@@ -148,6 +149,16 @@ class LevelPlanner:
                 cells = self._gun_cells(line)
                 out.append(_Action("gun", mech, None, None, cells, None, line.midpoint))
         return out
+
+    def _take_cells(self, x: float, y: float) -> tuple[int, ...]:
+        """The free cells a key at (x, y) is taken from, nearest first, by the navigator's own rule
+        (vdsg/doom/targets.py: per axis, and at a height the engine hands it over; from below a
+        ledge too). With the map's start heights: a key on a floor that must first be lowered is
+        taken from that floor's own cells, which the search reaches once the line that lowers it
+        has been set off."""
+        grid = self.regions.grid
+        cells = [int(c) for c in cells_to_take(self.regions.doom_grid, x, y) if self.regions.free[c]]
+        return tuple(sorted(cells, key=lambda c: math.dist(grid.centre(c), (x, y))))
 
     def _use_cells(self, line) -> tuple[int, ...]:
         """Free cells on the line's front side whose centre is within the use range of some point
@@ -332,6 +343,10 @@ class LevelPlanner:
         parent: dict[int, int | None] = {r: None for r in start}
         entered: dict[int, tuple[frozenset[int], frozenset[int]]] = {}  # region → (origins, fired) then
         jumped_into: dict[int, object] = {}  # region → the running jump it was first entered by
+        # A gate cell (on a moving sector) → the actions that let it in and (origins, fired) then:
+        # a key or a switch on a floor that must first be lowered depends on the line lowering it.
+        cell_adders: dict[int, tuple[int, ...]] = {}
+        cell_entered: dict[int, tuple[frozenset[int], frozenset[int]]] = {}
         key_by: dict[str, int] = {}
         used: set[int] = set()
         rounds = 0
@@ -345,12 +360,16 @@ class LevelPlanner:
                     entered[r] = (frozenset(origins), frozenset(fired))
                     if ("jump", r) in tree:
                         jumped_into[r] = tree[("jump", r)]
+            for c in gate_cells:
+                if c not in cell_adders:
+                    cell_adders[c] = last
+                    cell_entered[c] = (frozenset(origins), frozenset(fired))
             for i, action in enumerate(self.actions):
                 if action.mech is not None and action.mech.is_exit and action.mech.line in exit_lines:
                     where = self._doable(action, reach, gate_cells)
                     if where is not None:
                         return self._extract(done + [(action, *where)], adders, parent, key_by, tree,
-                                             rounds, entered, jumped_into)
+                                             rounds, entered, jumped_into, (cell_adders, cell_entered))
             progressed = False
             for i, action in enumerate(self.actions):
                 if i in used or action.kind not in ("key", "teleport"):
@@ -425,11 +444,14 @@ class LevelPlanner:
         cell, region = where
         return region if region >= 0 else tree.get(("cell", cell))
 
-    def _extract(self, done, adders, parent, key_by, tree, rounds, entered, jumped_into) -> Plan:
+    def _extract(self, done, adders, parent, key_by, tree, rounds, entered, jumped_into,
+                 gate_cells_entered) -> Plan:
         """The actions the last one (the exit) depends on, in the order they were done: the
-        actions that let the pilot into each region on the way, the keys their locks need, and
-        the lines fired earlier that the way into such a region still needs (a lift that comes
-        down only to a floor another line lowered first)."""
+        actions that let the pilot into each region on the way, the keys their locks need, the
+        lines fired earlier that the way into such a region still needs (a lift that comes
+        down only to a floor another line lowered first), and for an action done from a moving
+        sector's cell, the lines that let the pilot onto that cell."""
+        cell_adders, cell_entered = gate_cells_entered
         needed: set[int] = set()
         jumps: dict[int, object] = {}
         stack = [len(done) - 1]
@@ -443,6 +465,9 @@ class LevelPlanner:
             action, cell, region = done[index]
             if action.key and action.kind != "key" and action.key in key_by:
                 stack.append(key_by[action.key])
+            if region < 0:
+                stack.extend(cell_adders.get(cell, ()))
+                stack.extend(fired_by[line] for line in self._still_needed_cell(cell, cell_entered, cell_adders, done))
             region = region if region >= 0 else tree.get(("cell", cell))
             seen = set()
             while region is not None and region not in seen:
@@ -470,6 +495,23 @@ class LevelPlanner:
                 continue
             reach, _, _ = self._reach_tree(origins, fired - {line})
             if region not in reach:
+                out.append(line)
+        return out
+
+    def _still_needed_cell(self, cell, cell_entered, cell_adders, done) -> list[int]:
+        """The lines fired before gate cell `cell` was first reached, other than the ones that let
+        it in, without which it is not reached: only lines moving a sector the cell touches."""
+        if cell not in cell_entered:
+            return []
+        origins, fired = cell_entered[cell]
+        letting_in = {done[i][0].mech.line for i in cell_adders.get(cell, ()) if done[i][0].mech is not None}
+        touched = set(self.regions.doom_grid.sectors_of(cell).tolist())
+        out = []
+        for line in sorted(self._effective(fired) - letting_in):
+            if not touched & set(self.machinery.mechanisms[line].heights):
+                continue
+            _, cells, _ = self._reach_tree(origins, fired - {line})
+            if cell not in cells:
                 out.append(line)
         return out
 
