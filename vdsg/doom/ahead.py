@@ -84,7 +84,14 @@ def _deal_with(dg: DoomGrid, features: Features, path: list[int], i: int,
     resting_up = not moving and floor >= lift.high - 1.0
     on_lift = lift.sector in set(dg.sectors_of(path[0]).tolist())
     if on_lift and not resting_up:
-        return Ahead(pose, 0, "lift-ride", True, lift=lift, beyond=there)  # on it: it will carry the pilot
+        if _rideable(dg, path[0], lift):
+            return Ahead(pose, 0, "lift-ride", True, lift=lift, beyond=there)  # on it: it will carry the pilot
+        # Half on it, under a ceiling too low for the top of its travel: rising, the lift would
+        # meet the pilot's head and go back down. Step further onto it first.
+        aboard = next((j for j in range(1, i + 1) if lift.sector in set(dg.sectors_of(path[j]).tolist())
+                       and _rideable(dg, path[j], lift)), None)
+        if aboard is not None:
+            return Ahead(grid.centre(path[aboard]), aboard, "lift-board", False, lift=lift)
     if not on_lift and lift.sector in set(dg.sectors_of(here).tolist()) and i > 0:
         return Ahead(grid.centre(here), i, "lift-board", False, lift=lift)  # it is here: get on
     # A switch is used from its front side only: call the lift from a switch facing the pilot.
@@ -95,6 +102,13 @@ def _deal_with(dg: DoomGrid, features: Features, path: list[int], i: int,
             return Ahead(aim, i, "lift-call", False, lift=lift)
     touching = tuple(int(c) for c in dg.inc_cell[dg.inc_sector == lift.sector])
     return Ahead(grid.centre(here), i, "lift-wait", True, lift=lift, beyond=there, mechanism_cells=touching)
+
+
+def _rideable(dg: DoomGrid, cell: int, lift: Lift) -> bool:
+    """Standing in `cell`, the lift can carry the body to the top of its travel: every other sector
+    the body overlaps there leaves headroom above the lift's high floor."""
+    return all(s == lift.sector or dg.ceilings[s] >= lift.high + dg.body.height
+               for s in dg.sectors_of(cell).tolist())
 
 
 def _nearest_point_on_lines(dg: DoomGrid, lines, point: tuple[float, float]) -> tuple[float, float]:
