@@ -37,7 +37,7 @@ def test_a_wait_that_overran_on_the_way_toward_a_place_stops_exploring_toward_it
     key = ("step", 0, 0)
     nav._toward = [(key, "the blue key")]
     choice = nav.explorer.choose(start, 0, 1, (((1900.0, 128.0), "the blue key"),))
-    held = SimpleNamespace(wait=True, mode="lift-ride", holds_for=7, beyond=None)
+    held = SimpleNamespace(wait=True, mode="lift-ride", holds_for=0, beyond=None)
     notes: list[str] = []
     fired = []
     for decision in range(1, 6):
@@ -71,3 +71,26 @@ def test_a_lap_still_begins_when_everything_reachable_is_covered():
     nav.coverage.visited[:] = True
     choice = nav.explorer.choose(start, 0, 1)
     assert choice is not None and choice.target.kind == "coverage" and nav.coverage.lap == 2
+
+
+def test_a_lift_still_moving_is_waited_for_past_its_cycle_but_not_past_two():
+    """The pilot may begin holding part-way through a lift's cycle: while the lift still moves it
+    is still coming, so the hold lasts past one cycle; a second cycle ends it all the same."""
+    from types import SimpleNamespace
+
+    nav, start = _explorer_in_a_long_hall()
+    nav.source.wait_limit = lambda ahead: 3
+    choice = nav.explorer.choose(start, 0, 1)
+    held = SimpleNamespace(wait=True, mode="lift-ride", holds_for=0, beyond=None)
+
+    def hold(moving_from: int) -> list[bool]:
+        nav.source.mechanism_moving = lambda ahead: nav.decision >= moving_from
+        nav._holding, nav._overran = None, {}
+        fired = []
+        for decision in range(1, 10):
+            nav.decision, nav._last_ahead = decision, held
+            fired.append(nav._waited_too_long(choice, []))
+        return fired
+
+    assert hold(moving_from=99).index(True) == 3  # still: one cycle
+    assert hold(moving_from=4).index(True) == 6  # moving when the cycle ran out: a second cycle at most

@@ -133,6 +133,15 @@ class DoomMapSource:
         tics = max((c for c in cycles if c is not None), default=0) or self.slowest_cycle_tics()
         return max(1, math.ceil(tics / self.tics_per_decision))
 
+    def mechanism_moving(self, ahead: Ahead) -> bool:
+        """The door or lift ahead moved between the last two looks at the live heights."""
+        sector = ahead.holds_for
+        if sector is None:
+            return False
+        dg = self.doom_grid
+        return bool(dg.floors[sector] != dg.previous_floors[sector]
+                    or dg.ceilings[sector] != dg.previous_ceilings[sector])
+
     def time_limit(self, units) -> dict:
         """The game-time limit that fits this map's plan (levelplan.fitting_time_limit_s: its walk
         at the player's top running speed and one of the map's slowest door or lift cycles per

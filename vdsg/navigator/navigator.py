@@ -28,6 +28,7 @@ from vdsg.navigator.sentences import describe
 # up on: a plan step is skipped, a route's next cell is learned blocked, exploration chooses anew.
 DEFAULT_WATCH_DECISIONS = 70
 HORIZON_CELLS = 48  # path cells extracted per decision (beyond any straight line on either engine's grid)
+MOVING_CYCLES = 2  # a hold whose mechanism is still moving lasts at most this many of its cycles
 
 
 @dataclass(frozen=True)
@@ -242,6 +243,12 @@ class Navigator:
         limit = limit_of(ahead)
         waited = 0 if self._holding is None or self._holding[0] != what else self.decision - self._holding[1]
         if limit is None or (waited < limit and not again):
+            return False
+        # A mechanism still moving is still coming: it is given up only past a second cycle (the
+        # pilot began holding part-way through the first, or the heights were last looked at
+        # before it set off).
+        moving = getattr(self.source, "mechanism_moving", None)
+        if not again and waited < MOVING_CYCLES * limit and moving is not None and moving(ahead):
             return False
         # The same door or lift overran within the watchdog's window: no second full wait.
         self._holding = None
