@@ -73,9 +73,10 @@ def test_a_lap_still_begins_when_everything_reachable_is_covered():
     assert choice is not None and choice.target.kind == "coverage" and nav.coverage.lap == 2
 
 
-def test_a_lift_still_moving_is_waited_for_past_its_cycle_but_not_past_two():
-    """The pilot may begin holding part-way through a lift's cycle: while the lift still moves it
-    is still coming, so the hold lasts past one cycle; a second cycle ends it all the same."""
+def test_a_lift_still_moving_is_waited_for_from_when_it_last_moved():
+    """The pilot may begin holding part-way through a lift's cycle, and a lift something blocks goes
+    back down and comes again: the cycle is counted from the last decision the lift was seen to
+    move, and three cycles end the hold all the same."""
     from types import SimpleNamespace
 
     nav, start = _explorer_in_a_long_hall()
@@ -83,14 +84,15 @@ def test_a_lift_still_moving_is_waited_for_past_its_cycle_but_not_past_two():
     choice = nav.explorer.choose(start, 0, 1)
     held = SimpleNamespace(wait=True, mode="lift-ride", holds_for=0, beyond=None)
 
-    def hold(moving_from: int) -> list[bool]:
-        nav.source.mechanism_moving = lambda ahead: nav.decision >= moving_from
+    def hold(moving: range) -> int:
+        nav.source.mechanism_moving = lambda ahead: nav.decision in moving
         nav._holding, nav._overran = None, {}
-        fired = []
-        for decision in range(1, 10):
+        for decision in range(1, 30):
             nav.decision, nav._last_ahead = decision, held
-            fired.append(nav._waited_too_long(choice, []))
-        return fired
+            if nav._waited_too_long(choice, []):
+                return decision
+        raise AssertionError("the hold never ended")
 
-    assert hold(moving_from=99).index(True) == 3  # still: one cycle
-    assert hold(moving_from=4).index(True) == 6  # moving when the cycle ran out: a second cycle at most
+    assert hold(range(0)) == 4  # still throughout: one cycle
+    assert hold(range(3, 6)) == 8  # last seen moving at 5: a cycle from there
+    assert hold(range(2, 99)) == 10  # moving throughout: three cycles in all

@@ -28,7 +28,7 @@ from vdsg.navigator.sentences import describe
 # up on: a plan step is skipped, a route's next cell is learned blocked, exploration chooses anew.
 DEFAULT_WATCH_DECISIONS = 70
 HORIZON_CELLS = 48  # path cells extracted per decision (beyond any straight line on either engine's grid)
-MOVING_CYCLES = 2  # a hold whose mechanism is still moving lasts at most this many of its cycles
+MOVING_CYCLES = 3  # a hold whose mechanism keeps moving lasts at most this many of its cycles
 
 
 @dataclass(frozen=True)
@@ -228,7 +228,8 @@ class Navigator:
         """The wait bound: True (after giving the target up and learning the way blocked, with a
         note why) when the plan has held position for the same door or lift longer than the map
         source says its mechanism's cycle can take (`wait_limit`, in decisions; a source without
-        one is bounded by the watchdog alone)."""
+        one is bounded by the watchdog alone) since it last saw it move (`mechanism_moving`, where
+        the source says), or for MOVING_CYCLES of its cycles in all."""
         ahead = self._last_ahead
         limit_of = getattr(self.source, "wait_limit", None)
         if ahead is None or not ahead.wait or limit_of is None:
@@ -238,17 +239,19 @@ class Navigator:
         what = (ahead.mode, holds_for)
         again = self.decision - self._overran.get(holds_for, -self.watch_decisions) < self.watch_decisions
         if (self._holding is None or self._holding[0] != what) and not again:
-            self._holding = (what, self.decision)
+            self._holding = (what, self.decision, self.decision)
             return False
-        limit = limit_of(ahead)
-        waited = 0 if self._holding is None or self._holding[0] != what else self.decision - self._holding[1]
-        if limit is None or (waited < limit and not again):
-            return False
-        # A mechanism still moving is still coming: it is given up only past a second cycle (the
-        # pilot began holding part-way through the first, or the heights were last looked at
-        # before it set off).
+        held = self._holding is not None and self._holding[0] == what
+        # A mechanism still moving is still coming (the pilot may begin holding part-way through
+        # its cycle; a lift something blocks goes back down and comes again): its cycle is counted
+        # from the last look that saw it move, within MOVING_CYCLES of its cycles in all.
         moving = getattr(self.source, "mechanism_moving", None)
-        if not again and waited < MOVING_CYCLES * limit and moving is not None and moving(ahead):
+        if held and moving is not None and moving(ahead):
+            self._holding = (what, self._holding[1], self.decision)
+        limit = limit_of(ahead)
+        waited = self.decision - self._holding[1] if held else 0
+        still = self.decision - self._holding[2] if held else 0
+        if limit is None or (still < limit and waited < MOVING_CYCLES * limit and not again):
             return False
         # The same door or lift overran within the watchdog's window: no second full wait.
         self._holding = None
@@ -256,7 +259,8 @@ class Navigator:
         self._overran[holds_for] = self.decision
         self.waits_given_up += 1
         doing = self.source.way(ahead)[1] if self.source.way(ahead) else ahead.mode
-        why = (f"held position {waited} decisions {doing} (its cycle: {limit})" if waited >= limit else
+        since = f", still for the last {still}" if still < waited else ""
+        why = (f"held position {waited} decisions {doing} (its cycle: {limit}{since})" if waited >= limit else
                f"{doing} again, {self.decision - overran_before} decisions after it last overran")
         beyond = getattr(ahead, "beyond", None)
         # The cell past the move that did not come true is blocked even on a door or a lift: it
