@@ -231,3 +231,24 @@ def test_a_second_wait_for_a_lift_that_just_overran_ends_at_once():
     nav._set_aside.clear()
     again = [nav.plan(240, 128, 0.0) for _ in range(3)]
     assert any("again" in n and "after it last overran" in n for p in again for n in p.notes)
+
+
+def test_a_step_given_up_on_is_tried_again_after_a_while_a_few_times():
+    """The watchdog gives the lift's switch up; with no other step done, the step comes back after
+    RETRY_AFTER decisions, at most RETRIES_AT_MOST times."""
+    from vdsg.doom.progress import RETRIES_AT_MOST, RETRY_AFTER
+
+    nav = _navigator(*_lift_map())
+    progress = nav.source.progress
+    state = next(s for s in progress.states if s.step.kind == "switch")
+    notes: list[str] = []
+    for retry in range(RETRIES_AT_MOST + 1):
+        nav.source.give_up_step(next(t for t in nav.source.plan_targets(240, 128, frozenset())
+                                     if t.payload is state), "no progress")
+        assert state.skipped and not nav.source.plan_targets(240, 128, frozenset())
+        for _ in range(RETRY_AFTER):
+            progress.observe(240.0, 128.0, frozenset(), None)
+            notes += progress.take_notes()
+        assert state.skipped == (retry == RETRIES_AT_MOST)
+    tried = [n for n in notes if "tried again" in n]
+    assert len(tried) == RETRIES_AT_MOST and tried[-1].endswith(state.step.words) and "the last time" in tried[-1]

@@ -14,7 +14,8 @@ done when what it was for has happened:
 The pending steps become route targets (where to stand, what to look at), in plan order; the
 navigator pursues the first it can route to when the exit itself is not routable. A step the
 navigator gave up on (its no-progress watchdog) is skipped until the plan is replanned, which
-happens whenever a step is done.
+happens whenever a step is done, or until RETRY_AFTER decisions have passed (at most
+RETRIES_AT_MOST times).
 """
 
 from __future__ import annotations
@@ -27,6 +28,7 @@ import numpy as np
 from vdsg.doom.grid import DoomGrid
 from vdsg.doom.levelplan import Plan, Step
 from vdsg.doom.machinery import Machinery
+from vdsg.navigator.navigator import DEFAULT_WATCH_DECISIONS
 from vdsg.navigator.route import Target
 
 ACTING_KINDS = ("switch", "push", "walk", "gun", "teleport")  # the steps that set off a line
@@ -34,6 +36,11 @@ ACTING_KINDS = ("switch", "push", "walk", "gun", "teleport")  # the steps that s
 # was done; after that it stays done (the next step is pursued, or exploring finds the way),
 # rather than the pilot walking back to the same switch for the rest of the episode.
 AGAIN_AT_MOST = 2
+# A step given up on is tried again after this many observations (decisions) with no other step
+# done — what stopped it (a lift blocked by a monster, a door a fight kept the pilot from) may
+# be gone — and at most RETRIES_AT_MOST times; a step done in between clears every skip at once.
+RETRY_AFTER = 2 * DEFAULT_WATCH_DECISIONS
+RETRIES_AT_MOST = 3
 
 
 @dataclass
@@ -48,6 +55,8 @@ class StepState:
     # boarded, so it is not set off again when it goes back.
     entered: bool = False
     again: int = 0  # times set off again (at most AGAIN_AT_MOST)
+    skipped_at: int = 0  # the observation it was last skipped at
+    retries: int = 0  # times tried again after a skip with no other step done (at most RETRIES_AT_MOST)
 
 
 class PlanProgress:
@@ -60,6 +69,7 @@ class PlanProgress:
         self._last: tuple[float, float] | None = None
         self.notes: list[str] = []  # what happened since the last `take_notes`
         self._targets: dict[tuple[int, int], Target] = {}
+        self.observations = 0
 
     # ----- the plan's words --------------------------------------------------------------------
 
@@ -89,8 +99,10 @@ class PlanProgress:
         """The pilot at (x, y) holding `keys_held`; `pressed_line`: the line USE was last pressed
         on since the previous call (None: no press)."""
         last, self._last = self._last, (x, y)
+        self.observations += 1
         self._note_use(x, y)
         self._undo_returned()
+        self._retry_skipped()
         for state in self.states:
             if state.done:
                 continue
@@ -100,7 +112,7 @@ class PlanProgress:
                 state.seen_moved = bool(state.step.sectors) and self._moved(state.step.sectors)
                 self.notes.append(f"plan step {state.index + 1} done: {state.step.words} ({how})")
                 for other in self.states:  # a step done: replan, skipped steps are tried again
-                    other.skipped = False
+                    other.skipped, other.retries = False, 0
 
     def _note_use(self, x: float, y: float) -> None:
         """Mark the done steps whose sectors the pilot stands in (the sector is looked up only
@@ -172,13 +184,23 @@ class PlanProgress:
 
     # ----- what the navigator asks -------------------------------------------------------------
 
+    def _retry_skipped(self) -> None:
+        for state in self.states:
+            if (state.skipped and not state.done and state.retries < RETRIES_AT_MOST
+                    and self.observations - state.skipped_at >= RETRY_AFTER):
+                state.skipped = False
+                state.retries += 1
+                last = "; the last time" if state.retries == RETRIES_AT_MOST else ""
+                self.notes.append(f"plan step {state.index + 1} tried again, {RETRY_AFTER} decisions "
+                                  f"after it was given up on{last}: {state.step.words}")
+
     def pending(self) -> list[StepState]:
         return [s for s in self.states if not s.done and s.step.kind != "exit"]
 
     def skip(self, index: int, why: str) -> None:
         for state in self.states:
             if state.index == index and not state.skipped:
-                state.skipped = True
+                state.skipped, state.skipped_at = True, self.observations
                 self.notes.append(f"plan step {index + 1} skipped: {why}")
 
     def targets(self, x: float, y: float, keys_held: frozenset[str], key_target) -> list[Target]:
