@@ -33,6 +33,9 @@ class Ahead:
     rising: bool = False  # the door ahead is opening
     beyond: int | None = None  # the path cell past the move that does not hold now (flat)
     mechanism_cells: tuple[int, ...] = ()  # a lift waited for from off it: the cells touching it
+    # A door whose own use lines all face away from the pilot (a line is used from its front side
+    # only): the cells touching it, for the navigator to learn blocked from this side.
+    shut_cells: tuple[int, ...] = ()
 
     @property
     def holds_for(self) -> int | None:
@@ -70,7 +73,13 @@ def _deal_with(dg: DoomGrid, features: Features, path: list[int], i: int,
             # Rising or not, keep pressing toward it: the pilot passes the moment it is high enough.
             rising = bool(dg.ceilings[sector] > dg.previous_ceilings[sector])
             if door.opened_by == "use" and door.use_lines:
-                aim = _nearest_point_on_lines(dg, door.use_lines, grid.centre(there))
+                lines = dg.map.linedefs
+                own = [ln for ln in door.use_lines if sector in (lines[ln].front, lines[ln].back)]
+                facing = [ln for ln in own if on_front_side(lines[ln], *pose)]
+                if own and not facing and not rising:
+                    touching = tuple(int(c) for c in dg.inc_cell[dg.inc_sector == sector])
+                    return Ahead(grid.centre(here), i, "door", False, door=door, shut_cells=touching)
+                aim = _nearest_point_on_lines(dg, facing or door.use_lines, grid.centre(there))
                 return Ahead(aim, i + 1, "door", False, door=door, rising=rising)
             return Ahead(grid.centre(there), i + 1, "door", False, door=door, rising=rising)
     lifts = [features.lifts[s] for s in sorted(sectors) if s in features.lifts]

@@ -23,6 +23,8 @@ def way(ahead: Ahead) -> tuple[str, str] | None:
     with one; None when walking or arriving."""
     if ahead.mode == "door":
         which = f"the {ahead.door.key} door" if ahead.door.key else "a door"
+        if ahead.shut_cells:
+            return "door", f"at {which} that opens only from its other side"
         doing = "waiting for" if ahead.rising else "opening"
         return "door", f"{doing} {which}"
     if ahead.mode in LIFT_WAYS:

@@ -217,12 +217,33 @@ class Navigator:
         if choice is None:
             return self._nowhere(x, y, angle, notes, "nowhere left to go", given_up)
         plan = self._plan_along(choice, start, x, y, angle, keys, notes, given_up)
+        if self._shut_from_here(notes):
+            start, choice = self._choose_from(starts, keys, wanted, given_up)
+            if choice is None:
+                return self._nowhere(x, y, angle, notes, "nowhere left to go", given_up)
+            plan = self._plan_along(choice, start, x, y, angle, keys, notes, given_up)
         if self._waited_too_long(choice, notes):
             start, choice = self._choose_from(starts, keys, wanted, given_up)
             if choice is None:
                 return self._nowhere(x, y, angle, notes, "nowhere left to go", given_up)
             plan = self._plan_along(choice, start, x, y, angle, keys, notes, given_up)
         return plan
+
+    def _shut_from_here(self, notes: list[str]) -> bool:
+        """True (after learning the way through it blocked, with a note) when the look-ahead met a
+        door that cannot be opened from the pilot's side (`shut_cells`, where the source says)."""
+        ahead = self._last_ahead
+        cells = getattr(ahead, "shut_cells", ())
+        if not cells:
+            return False
+        blocked = self.learn_blocked([self.grid.unflat(c) for c in cells], protected_too=True)
+        if not blocked:
+            return False
+        way = self.source.way(ahead)
+        notes.append(f"{way[1] if way else 'at a door that opens only from its other side'}: "
+                     f"the way through it learned blocked")
+        self.explorer.forget()
+        return True
 
     def _waited_too_long(self, choice: Choice, notes: list[str]) -> bool:
         """The wait bound: True (after giving the target up and learning the way blocked, with a
