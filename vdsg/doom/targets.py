@@ -64,10 +64,7 @@ def cells_to_take(dg: DoomGrid, x: float, y: float) -> np.ndarray:
     straight at it brings the body's box over the item's before the ledge stops it
     (`ledge_cells`)."""
     grid, body = dg.grid, dg.body
-    reach = body.pickup_reach
-    gx, gy = np.meshgrid(grid.centres_x(), grid.centres_y())
-    near = (np.abs(gx - x) <= reach) & (np.abs(gy - y) <= reach) & grid.free
-    flat = np.flatnonzero(near.reshape(-1))
+    flat = free_cells_within(grid, x, y, body.pickup_reach)
     sector = dg.sector_at(x, y)
     if sector is None:
         return flat
@@ -75,6 +72,19 @@ def cells_to_take(dg: DoomGrid, x: float, y: float) -> np.ndarray:
     taken = flat[(rise <= body.height) & (rise >= -ITEM_BELOW_FEET)]
     ledge = ledge_cells(dg, x, y, float(dg.floors[sector]))
     return np.concatenate([taken, ledge[~np.isin(ledge, taken)]]) if ledge.size else taken
+
+
+def free_cells_within(grid, x: float, y: float, half: float) -> np.ndarray:
+    """The free cells whose centre is at most `half` from (x, y) on each axis, in flat order (row
+    by row): only the window's rows and columns are looked at, not the whole grid."""
+    xs, ys = grid.centres_x(), grid.centres_y()
+    cols = np.flatnonzero(np.abs(xs - x) <= half)
+    rows = np.flatnonzero(np.abs(ys - y) <= half)
+    if not cols.size or not rows.size:
+        return np.zeros(0, dtype=np.int64)
+    window = grid.free[rows[0]:rows[-1] + 1, cols[0]:cols[-1] + 1]
+    r, c = np.nonzero(window)
+    return ((r + rows[0]) * grid.nx + (c + cols[0])).astype(np.int64)
 
 
 def ledge_cells(dg: DoomGrid, x: float, y: float, item_floor: float) -> np.ndarray:
@@ -86,9 +96,7 @@ def ledge_cells(dg: DoomGrid, x: float, y: float, item_floor: float) -> np.ndarr
     grid, body = dg.grid, dg.body
     touch = body.radius + ITEM_RADIUS - BOX_MARGIN
     window = touch + grid.cell
-    gx, gy = np.meshgrid(grid.centres_x(), grid.centres_y())
-    near = (np.abs(gx - x) <= window) & (np.abs(gy - y) <= window) & grid.free
-    flat = np.flatnonzero(near.reshape(-1))
+    flat = free_cells_within(grid, x, y, window)
     if not flat.size:
         return flat
     floors = np.array([dg.floor_of(int(c)) for c in flat])
@@ -111,10 +119,10 @@ def _stopping_lines(dg: DoomGrid, x: float, y: float, within: float):
     """A function of the walker's floor: the lines near (x, y) that stop a body standing at that
     floor (one-sided or impassable lines, and two-sided ones with a side it cannot step up to or
     fit under), as an (N, 4) array."""
-    body = dg.body
-    lines = [ln for ln in dg.map.linedefs
-             if min(ln.v1[0], ln.v2[0]) - within <= x <= max(ln.v1[0], ln.v2[0]) + within
-             and min(ln.v1[1], ln.v2[1]) - within <= y <= max(ln.v1[1], ln.v2[1]) + within]
+    body, seg = dg.body, dg.segments
+    near = ((np.minimum(seg[:, 0], seg[:, 2]) - within <= x) & (x <= np.maximum(seg[:, 0], seg[:, 2]) + within)
+            & (np.minimum(seg[:, 1], seg[:, 3]) - within <= y) & (y <= np.maximum(seg[:, 1], seg[:, 3]) + within))
+    lines = [dg.map.linedefs[i] for i in np.flatnonzero(near)]
 
     def stopping(floor: float) -> np.ndarray:
         rows = []
