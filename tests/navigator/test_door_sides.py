@@ -39,3 +39,13 @@ def test_a_door_met_from_its_front_is_opened():
     plan = nav.plan(232.0, 128.0, 0.0)
     assert not any("other side" in n for n in plan.notes)
     assert _touches_door(nav, nav._last_path) and "opening a door" in plan.reason
+
+
+def test_a_door_learned_blocked_from_behind_is_routed_through_again_once_it_stands_open():
+    nav = _door_with_one_usable_face()
+    nav.plan(232.0, 128.0, 0.0)
+    assert nav.grid.learned.any()
+    nav.source.update_heights([(1, 0.0, 128.0)])  # opened from the other side (or by another line)
+    plan = nav.plan(232.0, 128.0, 0.0)
+    assert any("stands open" in n for n in plan.notes) and not nav.grid.learned.any()
+    assert _touches_door(nav, nav._last_path)

@@ -142,6 +142,14 @@ class DoomMapSource:
         return bool(dg.floors[sector] != dg.previous_floors[sector]
                     or dg.ceilings[sector] != dg.previous_ceilings[sector])
 
+    def passage_open(self, ahead: Ahead) -> bool:
+        """The door of `ahead` stands open: its live headroom lets the body through."""
+        sector = ahead.holds_for
+        if sector is None:
+            return False
+        dg = self.doom_grid
+        return bool(dg.ceilings[sector] - dg.floors[sector] >= dg.body.height)
+
     def time_limit(self, units) -> dict:
         """The game-time limit that fits this map's plan (levelplan.fitting_time_limit_s: its walk
         at the player's top running speed and one of the map's slowest door or lift cycles per

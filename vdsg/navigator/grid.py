@@ -182,6 +182,15 @@ class Grid:
             self.touch(loosened=False)  # a block only removes edges
         return new
 
+    def forget_blocked(self, cells: Iterable[Cell]) -> list[Cell]:
+        """Unblock learned cells (the evidence against them is gone); returns the cells unblocked."""
+        gone = [Cell(c.ix, c.iy) for c in cells if self.inside(c.ix, c.iy) and self.learned[c.iy, c.ix]]
+        for cell in gone:
+            self.learned[cell.iy, cell.ix] = False
+        if gone:
+            self.touch(loosened=True)  # edges come back
+        return gone
+
     # ----- what the planner reads --------------------------------------------------------------
 
     def open_cells(self, keys: int) -> np.ndarray:

@@ -113,7 +113,8 @@ class Navigator:
         self._last_ahead = None
         self._toward: list[tuple[Hashable, str]] = []  # the plan steps exploration heads toward
         self._watch: tuple[Hashable, float, int] | None = None  # (target key, best distance, since)
-        self._holding: tuple[Hashable, int] | None = None  # (what the pilot holds for, since)
+        self._holding: tuple[Hashable, int, int] | None = None  # (what the pilot holds for, since, last moved)
+        self._shut: dict[Hashable, tuple[Any, list[Cell]]] = {}  # door → (its look-ahead, the cells learned blocked)
         self._set_aside: dict[Hashable, int] = {}  # target key → the decision it may be chosen again
         self._overran: dict[Hashable, int] = {}  # door or lift → the decision its wait last overran
         self.waits_given_up = 0
@@ -121,6 +122,7 @@ class Navigator:
         if self.grid.learned.any():
             self.grid.learned[:] = False
             self.grid.touch()
+        self._shut.clear()
         self.source.reset()
         if detail is not None:
             self.update(detail)
@@ -197,6 +199,7 @@ class Navigator:
         if here is not None:
             self.coverage.visit(here.ix, here.iy)
         given_up: list[GiveUp] = []
+        self._reopened(notes)
         start, choice = self._choose_from(starts, keys, wanted, given_up)
         if choice is None and self.grid.learned.any():
             notes.append(f"forgot {int(self.grid.learned.sum())} learned blocks: nothing was reachable")
@@ -239,11 +242,28 @@ class Navigator:
         blocked = self.learn_blocked([self.grid.unflat(c) for c in cells], protected_too=True)
         if not blocked:
             return False
+        held = self._shut.get(ahead.holds_for)
+        self._shut[ahead.holds_for] = (ahead, blocked + (held[1] if held else []))
         way = self.source.way(ahead)
         notes.append(f"{way[1] if way else 'at a door that opens only from its other side'}: "
                      f"the way through it learned blocked")
         self.explorer.forget()
         return True
+
+    def _reopened(self, notes: list[str]) -> None:
+        """A door learned blocked because it opened only from its other side is open again to the
+        route once it stands open (another line opened it, or someone from the other side):
+        `passage_open`, where the source says."""
+        is_open = getattr(self.source, "passage_open", None)
+        if not self._shut or is_open is None:
+            return
+        for door, (ahead, cells) in list(self._shut.items()):
+            if is_open(ahead):
+                del self._shut[door]
+                if self.grid.forget_blocked(cells):
+                    self.explorer.forget()
+                    notes.append("the door that opened only from its other side stands open: "
+                                 "the way through it open again")
 
     def _waited_too_long(self, choice: Choice, notes: list[str]) -> bool:
         """The wait bound: True (after giving the target up and learning the way blocked, with a
