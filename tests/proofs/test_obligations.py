@@ -11,7 +11,7 @@ import z3
 
 from vdsg.cli import main
 from vdsg.proofs import discharge as discharge_mod
-from vdsg.proofs.discharge import COUNTEREXAMPLE, ENCODING_ERROR, PROVED, discharge
+from vdsg.proofs.discharge import COUNTEREXAMPLE, DEFAULT_TIMEOUT_S, ENCODING_ERROR, PROVED, discharge, make_solver
 from vdsg.proofs.l_contradiction import unsat_core
 from vdsg.proofs.registry import BY_ID, OBLIGATIONS
 from vdsg.spec import Goal, Weapon, forbid_goal, forbid_weapon, hold_fire, hold_position, only_goal, use_only
@@ -66,8 +66,10 @@ def test_smt2_files_are_rechecked_unsat_by_a_fresh_solver(tmp_path, capsys, reus
     for f in files:
         text = f.read_text(encoding="utf-8")
         assert "(check-sat)" in text
-        solver = z3.Solver()
-        solver.from_string(text)  # parsed back from the text alone: no Python objects shared
+        # Parsed back from the text alone (no Python objects shared) into a new solver. It simplifies
+        # first, as check-spec's own does: Z3's default strategy answers the same unsat in ~7x the time.
+        solver = make_solver(DEFAULT_TIMEOUT_S)
+        solver.from_string(text)
         assert solver.check() == z3.unsat, f.name
 
 

@@ -14,11 +14,11 @@ from .conftest import answers_reused
 
 
 @pytest.fixture(scope="module")
-def smt2_dir(tmp_path_factory, proved):
+def smt2_dir(tmp_path_factory, proved, smt2_texts):
     """The files check-spec writes, the obligations proved once per session (conftest.py)."""
     folder = tmp_path_factory.mktemp("smt2")
     ids = [arg for ob in OBLIGATIONS for arg in ("--only", ob.id)]
-    with answers_reused(proved):
+    with answers_reused(proved, smt2_texts):
         assert main(["check-spec", "--json", "--smt2", str(folder), *ids]) == 0
     return folder
 
