@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Sequence
 
 import numpy as np
 
@@ -41,8 +41,13 @@ class RayCaster:
 
     def hits(self, x: float, y: float, heading_deg: float) -> np.ndarray:
         """Distance along the ray to every linedef (inf where the ray misses it)."""
-        a = math.radians(heading_deg)
-        dx, dy = math.cos(a), math.sin(a)
+        return self.hits_many(x, y, [heading_deg])[0]
+
+    def hits_many(self, x: float, y: float, headings_deg: Sequence[float]) -> np.ndarray:
+        """`hits` for several rays from one point at once: one row per heading, one column per linedef."""
+        a = [math.radians(h) for h in headings_deg]
+        dx = np.array([math.cos(r) for r in a])[:, None]
+        dy = np.array([math.sin(r) for r in a])[:, None]
         x1, y1, x2, y2 = self.segments.T
         ex, ey = x2 - x1, y2 - y1
         denom = dx * ey - dy * ex
@@ -54,14 +59,24 @@ class RayCaster:
 
     def clean_wall(self, x: float, y: float, heading_deg: float) -> float | None:
         """Distance to the nearest line if it is one-sided, else None."""
-        t = self.hits(x, y, heading_deg)
-        i = int(np.argmin(t))
-        return float(t[i]) if np.isfinite(t[i]) and self.one_sided[i] else None
+        return self.clean_walls(x, y, [heading_deg])[0]
+
+    def clean_walls(self, x: float, y: float, headings_deg: Sequence[float]) -> list[float | None]:
+        """`clean_wall` along each heading."""
+        if not headings_deg:
+            return []
+        t = self.hits_many(x, y, headings_deg)
+        nearest = np.argmin(t, axis=1)
+        return [float(row[i]) if np.isfinite(row[i]) and self.one_sided[i] else None for row, i in zip(t, nearest)]
 
     def clearance(self, x: float, y: float, heading_deg: float) -> float:
         """Distance to the nearest blocking line straight ahead."""
-        t = self.hits(x, y, heading_deg)
-        return float(np.min(np.where(self.blocking, t, np.inf)))
+        return float(self.clearances(x, y, [heading_deg])[0])
+
+    def clearances(self, x: float, y: float, headings_deg: Sequence[float]) -> np.ndarray:
+        """`clearance` along each heading."""
+        t = self.hits_many(x, y, headings_deg)
+        return np.min(np.where(self.blocking, t, np.inf), axis=1)
 
 
 def wall_pairs(depth: np.ndarray, labels_buffer: np.ndarray, pose: Pose, caster: RayCaster,
@@ -71,15 +86,15 @@ def wall_pairs(depth: np.ndarray, labels_buffer: np.ndarray, pose: Pose, caster:
     row = height // 2
     top = saturation(height)
     half = math.tan(math.radians(fov_deg) / 2.0)
-    pairs = []
+    columns, bearings = [], []
     for x in range(column_step // 2, width, column_step):
         if labels_buffer[row, x] != WALL_LABEL or depth[row, x] >= top:
             continue
-        bearing = -math.degrees(math.atan(((x + 0.5) / width * 2.0 - 1.0) * half))
-        t = caster.clean_wall(pose.x, pose.y, pose.angle_deg + bearing)
-        if t is not None:
-            pairs.append((t * math.cos(math.radians(bearing)), float(depth[row, x])))
-    return pairs
+        columns.append(x)
+        bearings.append(-math.degrees(math.atan(((x + 0.5) / width * 2.0 - 1.0) * half)))
+    walls = caster.clean_walls(pose.x, pose.y, [pose.angle_deg + b for b in bearings])
+    return [(t * math.cos(math.radians(bearing)), float(depth[row, x]))
+            for x, bearing, t in zip(columns, bearings, walls) if t is not None]
 
 
 def detail_sprite_pairs(detail: Any, pose: Pose) -> list[tuple[float, float]]:
@@ -118,7 +133,7 @@ class CalibrationWalk:
     def fan(self, pose: Pose) -> RangeProfile:
         """Distance to the nearest blocking line every 10°, all round, relative bearings."""
         bearings = np.arange(-180.0, 180.0, 10.0)
-        return RangeProfile(bearings, np.array([self.caster.clearance(pose.x, pose.y, pose.angle_deg + b) for b in bearings]))
+        return RangeProfile(bearings, self.caster.clearances(pose.x, pose.y, [pose.angle_deg + b for b in bearings]))
 
     def moved(self, pose: Pose) -> bool:
         same = self._sampled is not None and (pose.x, pose.y, pose.angle_deg) == (self._sampled.x, self._sampled.y, self._sampled.angle_deg)
