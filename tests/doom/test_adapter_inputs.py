@@ -1,15 +1,20 @@
 """Bad inputs to `vdsg play` on DOOM and to `vdsg audit` (issue 3): one line on stderr, exit code 2.
 
-Each case runs the CLI in a fresh process, as a user would, and checks the whole of stderr: exactly
-one line, starting `vdsg:`, naming the problem, and no traceback. They are marked `engine` because
-the good paths next to them start ViZDoom.
+Each case runs the CLI's `main` in the test's process, from a fresh working folder, and checks the
+whole of stderr: exactly one line, starting `vdsg:`, naming the problem, and no traceback (an
+exception escaping `main` fails the test). Two cases run it in a fresh process, as a user would, so
+the interpreter's own exit code and everything it writes to the terminal are checked too: the
+unparseable order and the good short run with its audit. They are marked `engine` because the good
+paths next to them start ViZDoom.
 """
 
 from __future__ import annotations
 
-import json
+import subprocess
 
 import pytest
+
+from vdsg.cli import main
 
 from .helpers import vdsg_cli
 
@@ -31,6 +36,24 @@ def noise_wad(folder):
     return path
 
 
+@pytest.fixture
+def vdsg_here(tmp_path, monkeypatch, capsys):
+    """`vdsg ARGS` through `main` in this process, in `tmp_path`; the result as a subprocess's would be
+    (an argument parser's own refusal, SystemExit, counts as its exit code)."""
+    monkeypatch.chdir(tmp_path)
+
+    def run(*args: str) -> subprocess.CompletedProcess:
+        capsys.readouterr()
+        try:
+            code = main(list(args))
+        except SystemExit as exc:
+            code = exc.code if isinstance(exc.code, int) else 1
+        out = capsys.readouterr()
+        return subprocess.CompletedProcess(["vdsg", *args], code, out.out, out.err)
+
+    return run
+
+
 def assert_one_line_error(result, *words: str) -> str:
     lines = result.stderr.splitlines()
     assert result.returncode == 2, (result.returncode, result.stderr)
@@ -43,8 +66,8 @@ def assert_one_line_error(result, *words: str) -> str:
 
 
 @pytest.mark.parametrize("limit", ["-5", "0", "nan", "inf"])
-def test_a_time_limit_that_is_not_a_positive_number_is_one_line_and_exit_2(tmp_path, limit):
-    result = vdsg_cli("play", "--timeout", limit, cwd=tmp_path)
+def test_a_time_limit_that_is_not_a_positive_number_is_one_line_and_exit_2(tmp_path, vdsg_here, limit):
+    result = vdsg_here("play", "--timeout", limit)
     assert_one_line_error(result, "--timeout must be from", "(one decision)", f"`{limit}`")
     assert not (tmp_path / "runs").exists()
 
@@ -64,23 +87,23 @@ def test_a_time_limit_that_is_not_a_positive_number_is_one_line_and_exit_2(tmp_p
     ids=["missing-iwad", "missing-pwad", "unknown-map", "not-a-map-name", "skill-0", "skill-6", "resolution",
          "negative-seed"],
 )
-def test_bad_play_input_is_one_line_and_exit_2(tmp_path, args, words):
-    result = vdsg_cli("play", *args, *SHORT, cwd=tmp_path)
+def test_bad_play_input_is_one_line_and_exit_2(tmp_path, vdsg_here, args, words):
+    result = vdsg_here("play", *args, *SHORT)
     assert_one_line_error(result, *words)
     assert not (tmp_path / "runs").exists()  # refused before any record was opened
 
 
 @pytest.mark.parametrize("make", [corrupt_wad, noise_wad], ids=["bad-directory", "noise"])
 @pytest.mark.parametrize("flag", ["--iwad", "--wad"])
-def test_corrupt_wad_is_one_line_and_exit_2(tmp_path, make, flag):
+def test_corrupt_wad_is_one_line_and_exit_2(tmp_path, vdsg_here, make, flag):
     wad = make(tmp_path)
-    result = vdsg_cli("play", flag, str(wad), *SHORT, cwd=tmp_path)
+    result = vdsg_here("play", flag, str(wad), *SHORT)
     assert_one_line_error(result, f"`{wad}`")
     assert "is not a WAD" in result.stderr or "is corrupt" in result.stderr, result.stderr
 
 
-def test_audit_of_a_missing_record_is_one_line_and_exit_2(tmp_path):
-    result = vdsg_cli("audit", "no/such/record.jsonl", cwd=tmp_path)
+def test_audit_of_a_missing_record_is_one_line_and_exit_2(vdsg_here):
+    result = vdsg_here("audit", "no/such/record.jsonl")
     assert_one_line_error(result, "cannot read", "`no/such/record.jsonl`")
 
 
