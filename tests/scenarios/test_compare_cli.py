@@ -8,6 +8,7 @@ import json
 
 import pytest
 
+from vdsg import session
 from vdsg.actors.memory import EvidenceMemory
 from vdsg.cli import main
 
@@ -23,9 +24,14 @@ def refused(capsys, argv) -> str:
     return err
 
 
-def test_overlapping_training_seeds_are_refused(capsys, tmp_path):
+def test_overlapping_training_seeds_are_refused(capsys, tmp_path, monkeypatch):
+    def no_engine(*_a, **_k):
+        raise AssertionError("an engine was started before the seeds were checked")
+
+    monkeypatch.setattr(session, "build_engine", no_engine)
     err = refused(capsys, ["--scenario", "deathmatch", "--seeds", "4", "--train-seed-base", "3", "--out", str(tmp_path / "c")])
     assert "overlap" in err
+    assert not (tmp_path / "c").exists()  # refused before the folder was made
 
 
 def test_actor_is_not_how_compare_takes_its_actors(capsys, tmp_path):

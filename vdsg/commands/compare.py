@@ -74,11 +74,7 @@ def run(args: argparse.Namespace) -> int:
     _preflight(base)
     _make_dir(out_dir)
     workers = args.workers or os.cpu_count() or 1
-    seeds = list(range(args.seed_base, args.seed_base + args.seeds))
-    train_base = args.train_seed_base if args.train_seed_base is not None else args.seed_base + args.seeds
-    train = list(range(train_base, train_base + args.train_seeds))
-    if "memory" in actors and set(train) & set(seeds):
-        raise VdsgError("the training seeds overlap the evaluation seeds; choose another --train-seed-base")
+    seeds, train = _seeds(args)
     started = time.perf_counter()
     rows_all = []
     status = {"interrupted": False}
@@ -251,6 +247,16 @@ def _check(args: argparse.Namespace) -> None:
         raise VdsgError("compare takes its actors from --actors, not --actor")
     if args.memory and Path(args.memory).exists():
         raise VdsgError(f"`{args.memory}` already exists: compare trains a fresh memory; choose a new --memory path")
+    seeds, train = _seeds(args)
+    if "memory" in args.actors and set(train) & set(seeds):
+        raise VdsgError("the training seeds overlap the evaluation seeds; choose another --train-seed-base")
+
+
+def _seeds(args: argparse.Namespace) -> tuple[list[int], list[int]]:
+    """(evaluation seeds, training seeds)."""
+    seeds = list(range(args.seed_base, args.seed_base + args.seeds))
+    train_base = args.train_seed_base if args.train_seed_base is not None else args.seed_base + args.seeds
+    return seeds, list(range(train_base, train_base + args.train_seeds))
 
 
 def _compare_dir() -> Path:
