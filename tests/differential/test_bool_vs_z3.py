@@ -97,11 +97,22 @@ def point(doubles: bool) -> st.SearchStrategy[Scenario]:
     )
 
 
+def substituted(terms: tuple, pairs: list[tuple[Any, Any]]) -> list[Any]:
+    """`z3.substitute(t, *pairs)` for every term t, through the same C call: the pairs' sorts are
+    checked and the pairs marshalled once rather than once per term (which was most of this file's time)."""
+    assert all(z3.is_expr(a) and z3.is_expr(b) and a.sort().eq(b.sort()) for a, b in pairs), "mismatching sorts"
+    n = len(pairs)
+    froms, tos = (z3.Ast * n)(), (z3.Ast * n)()
+    for i, (a, b) in enumerate(pairs):
+        froms[i], tos[i] = a.as_ast(), b.as_ast()
+    return [z3.z3._to_expr_ref(z3.Z3_substitute(t.ctx.ref(), t.as_ast(), n, froms, tos), t.ctx) for t in terms]
+
+
 def agree(backend: str, function: str, concrete: Scenario, doubles: bool) -> None:
     scenario, terms = symbolic(backend, function, len(concrete.orders), doubles)
     pairs = bindings(scenario, concrete)
     expected = tuple(FUNCTIONS[function](BOOL, concrete))
-    got = tuple(value(z3.substitute(t, *pairs)) for t in terms)
+    got = tuple(value(t) for t in substituted(terms, list(pairs)))
     assert got == tuple(int(v) if not isinstance(v, bool) else v for v in expected)
 
 
