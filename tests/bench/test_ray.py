@@ -13,7 +13,6 @@ import sys
 from pathlib import Path
 
 import pytest
-import ray
 
 from vdsg.audit import audit
 from vdsg.cli import main
@@ -21,6 +20,8 @@ from vdsg.cli import main
 
 @pytest.fixture(scope="module")
 def local_ray():
+    import ray  # here, not at the top: every xdist worker imports each test module to collect it
+
     ray.init(num_cpus=2, include_dashboard=False, logging_level=logging.ERROR, log_to_driver=False)
     yield ray
     ray.shutdown()

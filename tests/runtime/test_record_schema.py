@@ -6,9 +6,7 @@ import io
 import json
 import math
 
-import duckdb
 import jsonschema
-import pandas as pd
 import pytest
 from hypothesis import given, settings
 
@@ -108,6 +106,8 @@ def test_an_unknown_line_type_is_named():
 
 
 def test_duckdb_types_the_scores_as_doubles_and_compares_them_as_numbers(tmp_path):
+    import duckdb  # here, not at the top: every xdist worker imports each test module to collect it
+
     _, path = fake_run(tmp_path, ["hold fire"], actor=NonFiniteActor(), max_decisions=30)
     con = duckdb.connect()
     described = {row[0]: row[1] for row in con.execute(f"DESCRIBE SELECT * FROM read_json_auto('{path}')").fetchall()}
@@ -125,6 +125,8 @@ def test_duckdb_types_the_scores_as_doubles_and_compares_them_as_numbers(tmp_pat
 
 
 def test_pandas_loads_the_record_with_numeric_scores(tmp_path):
+    import pandas as pd  # here, not at the top: every xdist worker imports each test module to collect it
+
     _, path = fake_run(tmp_path, actor=NonFiniteActor(), max_decisions=20)
     frame = pd.read_json(io.StringIO(path.read_text()), lines=True)
     decisions = frame[frame["type"] == "decision"]
