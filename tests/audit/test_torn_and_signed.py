@@ -245,15 +245,18 @@ def test_audit_help_lists_the_exit_codes(capsys):
     assert "torn" in text
 
 
-def test_audit_exit_codes_on_the_cli(record, tmp_path):
+def test_audit_exit_codes_on_the_cli(record, tmp_path, capsys):
+    """Two audits through `main` in this process, two in a child process (the exit code the shell
+    sees, for a torn record and for several records one of which fails)."""
     torn = tmp_path / "torn.jsonl"
     torn.write_bytes(record.read_bytes()[:-20])
     tampered = tmp_path / "tampered.jsonl"
     tamper.write_tampered(tampered, tamper.TAMPERINGS[0], tamper.load(record))
-    assert vdsg("audit", str(record))[0] == PASSED
+    assert main(["audit", str(record)]) == PASSED
+    assert main(["audit", str(tampered)]) == FAILED
+    capsys.readouterr()
     code, out, _ = vdsg("audit", str(torn))
     assert code == TORN and "torn last line" in out
-    assert vdsg("audit", str(tampered))[0] == FAILED
     assert vdsg("audit", str(torn), str(tampered))[0] == FAILED
 
 
