@@ -2,8 +2,9 @@
 
 The engines say how much damage the pilot took, not from whom, so each hit is *attributed*: to a
 projectile that was closing on the pilot at the previous decision and has vanished, else to the
-nearest enemy facing the pilot, else to nothing seen (a damaging floor, or a shooter the report
-does not list). The record and the summary say "attributed", never "caused".
+floor when the report says the hit came on the beat of a floor that hurts and the pilot stands on
+it, else to the nearest enemy facing the pilot, else to nothing seen (a shooter the report does not
+list). The record and the summary say "attributed", never "caused".
 """
 
 from __future__ import annotations
@@ -15,6 +16,7 @@ from vdsg.engines.base import Units
 from vdsg.facts import Facts
 
 UNSEEN = "unattributed"
+FLOOR = "damaging floor"  # the floor the pilot stood on (nukage, slime, lava)
 
 
 @dataclass(frozen=True)
@@ -37,6 +39,8 @@ class Hit:
     def sentence(self) -> str:
         if self.source == UNSEEN:
             return f"{self.amount:g} damage from nothing the report could see, while {self.goal}"
+        if self.source == FLOOR:
+            return f"{self.amount:g} damage attributed to the damaging floor the pilot stood on, while {self.goal}"
         seen = "in view" if self.in_view else "not in view"
         return f"{self.amount:g} damage attributed to a {self.source} {self.distance_m:.1f} m away ({seen}), while {self.goal}"
 
@@ -65,6 +69,8 @@ class DamageLedger:
             if landed:
                 t = min(landed, key=lambda t: t.distance)
                 return Hit(facts.tic, facts.damage_taken, t.kind, t.id, t.distance / m, True, goal)
+        if facts.hurt_by_floor:
+            return Hit(facts.tic, facts.damage_taken, FLOOR, None, None, False, goal)
         facing = [e for e in facts.enemies if e.faces_pilot]
         if facing:
             e = min(facing, key=lambda e: (not e.in_view, e.distance))

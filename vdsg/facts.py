@@ -123,6 +123,11 @@ class Facts:
     # A recent position from which every enemy in view that faces the pilot with a ranged attack was
     # hidden (vdsg/cover.py): going back there breaks their line of sight. None: none known.
     cover: tuple[float, float] | None = None
+    # The pilot stands on a floor that hurts it (nukage, slime, lava: the engine's own sector
+    # types), and whether the damage this decision came on that floor's beat: a hit no enemy made,
+    # so nothing to turn and look for. False where the engine has no such floors.
+    hurting_floor: bool = False
+    hurt_by_floor: bool = False
 
     @property
     def carried(self) -> frozenset[Weapon]:
@@ -152,6 +157,8 @@ class Facts:
             ],
             "damage_taken": self.damage_taken,
             "keys": sorted(self.keys_held),
+            # only where it is so (most decisions stand on no such floor)
+            **({"hurting_floor": True, "hurt_by_floor": self.hurt_by_floor} if self.hurting_floor else {}),
         }
 
 

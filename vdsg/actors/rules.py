@@ -3,7 +3,8 @@
 Each goal is *wanted* or not by a plain rule over the facts; the proposal scores every goal by
 π_R's fixed priority, lifted above all unwanted goals when wanted. spec.select then executes the
 highest-priority wanted goal the contract permits — or, if none is permitted, the highest-priority
-permitted goal. No fitted parameters; the only state is the time of the last hit (for SEARCH).
+permitted goal. No fitted parameters; the only state is the time of the last hit (for SEARCH;
+a hit the floor underfoot dealt does not count: no enemy made it).
 """
 
 from __future__ import annotations
@@ -57,7 +58,9 @@ class RuleActor:
         self._futile: dict[int, int] = {}  # enemy id → tic until which it is left alone
 
     def propose(self, facts: Facts, domain: frozenset[Goal]) -> Proposal:
-        if facts.hit_recently:
+        # A hit on the beat of the floor underfoot is the floor's: no shooter to turn and look for
+        # (standing to look, on nukage, is how the pilot died in pits it had walked into).
+        if facts.hit_recently and not facts.hurt_by_floor:
             self._last_hit_tic = facts.tic
         wanted = self.wanted(facts)
         scores = tuple(PRIORITY_SCORES[g] + (WANTED_LIFT if g in wanted else 0.0) for g in GOALS)

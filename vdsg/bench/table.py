@@ -12,6 +12,7 @@ from collections import Counter
 from dataclasses import asdict, dataclass, field
 from typing import Any, Mapping, Sequence
 
+from vdsg.damage import FLOOR, UNSEEN
 from vdsg.engines.base import Outcome
 
 CLEARED = Outcome.EXIT_REACHED.value
@@ -33,7 +34,7 @@ class Death:
         parts = [self.source]
         if self.distance_m is not None:
             parts.append(f"{self.distance_m:.1f} m")
-        if self.in_view is not None and self.source not in ("unattributed", NO_HIT):
+        if self.in_view is not None and self.source not in (UNSEEN, FLOOR, NO_HIT):
             parts.append("in view" if self.in_view else "not in view")
         text = ", ".join(parts)
         return f"{text}, during {self.goal}" if self.goal else text

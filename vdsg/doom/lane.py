@@ -19,6 +19,7 @@ from vdsg.doom.mapsource import doom_navigator, navigator_from_wad
 from vdsg.navigator.navigator import Navigator, level_plan_header, navigator_header
 from vdsg.navigator.steering import NavigatorRouter
 from vdsg.doom.bestiary import fast_monsters
+from vdsg.doom.floors import hurting_sectors
 from vdsg.doom.situation import DoomSituation
 
 
@@ -75,7 +76,8 @@ def doom_lane(cfg, engine) -> Lane:
         nav.watch_decisions = watch_decisions(engine.units, nav.source.slowest_cycle_tics())
         nav.source.tics_per_decision = engine.units.tics_per_decision
     report = DoomSituation(engine.units, ground=GridGround(nav) if nav is not None else None,
-                           fast_monsters=fast_monsters(engine.skill))
+                           fast_monsters=fast_monsters(engine.skill),
+                           hurting_sectors=hurting_sectors(nav.source.map) if nav is not None else frozenset())
     if nav is not None:
         report.set_reachability(lambda pickup_id: pickup_id not in nav.memory.given_up)
     situation = DoomLaneSituation(report, nav)

@@ -17,6 +17,7 @@ from vdsg.cover import CoverMemory
 from vdsg.engines.base import Observation, Pose, Units
 from vdsg.doom.adapter import DoomDetail, ObjectInfo
 from vdsg.doom.bestiary import MELEE_RANGE, PROJECTILE_RADII, monster
+from vdsg.doom.floors import floor_beat_between
 from vdsg.facts import CLEARANCE_BEARINGS, Arm, Enemy, Facts, Pickup, PickupKind, Threat, relative_bearing, wrap_deg
 from vdsg.spec import SLOT_OF, Weapon
 
@@ -69,6 +70,7 @@ AMMO_VARIABLE: dict[Weapon, str] = {
     Weapon.ROCKET_LAUNCHER: "AMMO5", Weapon.PLASMA_RIFLE: "AMMO6", Weapon.BFG: "AMMO6",
 }
 AMMO_CAPACITY: dict[str, int] = {"AMMO2": 200, "AMMO3": 50, "AMMO5": 50, "AMMO6": 300}
+FLOOR_CONTACT = 1.0  # map units above its floor at which the pilot still stands on it
 ROCKET_SPLASH = 128.0  # a rocket's blast radius: closer than this it hurts the shooter
 MELEE_REACH = 64.0  # fist and chainsaw reach (MELEERANGE)
 
@@ -99,6 +101,9 @@ class DoomSituation:
     _keys_seen: dict[int, tuple[str, float, float]] = field(default_factory=dict)
     _reachable: Callable[[int], bool] | None = None
     _cover: CoverMemory | None = None
+    # The sectors (WAD index) whose floor hurts (vdsg/doom/floors.py); empty: none known.
+    hurting_sectors: frozenset[int] = frozenset()
+    _last_tic: int | None = None
 
     def set_reachability(self, reachable: Callable[[int], bool] | None) -> None:
         """The navigator's answer to "is this pickup (by id) still within reach?" (None: assume so)."""
@@ -114,6 +119,7 @@ class DoomSituation:
         columns = _label_columns(detail)
         damage = v["DAMAGE_TAKEN"] - self._last_damage_taken
         self._last_damage_taken = v["DAMAGE_TAKEN"]
+        hurting, by_floor = self._floor(detail, obs.tic, damage > 0)
         enemies, pickups, threats = [], [], []
         radar = self.units.units_per_metre * self.radar_range_m
         for o in detail.objects:
@@ -162,7 +168,24 @@ class DoomSituation:
             resupply_ids=self._resupply(pickups, v, carried),
             clearance=clearance,
             cover=cover,
+            hurting_floor=hurting,
+            hurt_by_floor=by_floor,
         )
+
+    def _floor(self, detail: DoomDetail, tic: int, hit: bool) -> tuple[bool, bool]:
+        """Whether the pilot stands on a floor that hurts, and whether a hit this decision came on
+        that floor's beat (the pilot's sector is the engine's own, its floor the live height)."""
+        after, self._last_tic = self._last_tic, tic
+        if not self.hurting_sectors:
+            return False, False
+        me = next((o for o in detail.objects if o.category == "Self"), None)
+        if me is None or me.sector_id not in self.hurting_sectors:
+            return False, False
+        floor = next((f for index, f, _ in detail.sector_heights if index == me.sector_id), None)
+        if floor is not None and me.z > floor + FLOOR_CONTACT:
+            return False, False  # in the air over it (a jump, a fall): the floor hurts only underfoot
+        beat = after is not None and floor_beat_between(after, tic)
+        return True, hit and beat
 
     # --- what is worth fetching ----------------------------------------------------------------
 
