@@ -3,8 +3,7 @@
 Each goal has one behaviour: ATTACK aims and fires the best permitted weapon; DODGE steps across
 a projectile's line, firing; RETREAT backs away facing the enemy (to cover from hit-scanners when
 there is one), firing, never along an incoming projectile's line; HEAL and RESUPPLY go to the pickup;
-SEARCH turns toward the enemy most likely responsible; EXPLORE follows the route. On a floor that
-hurts, ATTACK and SEARCH step toward the nearest dry ground as they aim or turn. The actuator
+SEARCH turns toward the enemy most likely responsible; EXPLORE follows the route. The actuator
 reads the orders' removal mask only to *prefer* what is permitted (a weapon whose select is not
 removed); the spec's mask, applied after it, is what enforces the orders.
 """
@@ -226,9 +225,6 @@ class Actuator:
             heading = self._step_heading(f, wrap_deg(near.bearing_deg + 180.0), floor=-0.1)
             if heading is not None:
                 return self._step(heading, self._lead(f, e)), f", keeping out of the {near.kind}'s reach"
-        off = self._off_the_floor(f, self._lead(f, e))
-        if off is not None:
-            return off, ", stepping off the floor that hurts"
         if e.distance < BACKPEDAL_WITHIN_M * m and f.clearance:
             # Straight back where the ground is open; with a wall behind, back away on the open
             # side, as the dodge chooses its step (cornered at arm's length is how imps kill).
@@ -237,16 +233,6 @@ class Actuator:
                 away = math.radians(heading)
                 return Motion(_full(math.cos(away)), _full(math.sin(away))), ", backing off"
         return Motion(), ""
-
-    def _off_the_floor(self, f: Facts, turn_deg: float) -> Motion | None:
-        """On a floor that hurts, a running step toward the nearest dry ground known (as near its
-        bearing as the open ground and the incoming projectiles allow) while turning by
-        `turn_deg`; None off such a floor or with no dry ground known. Standing still there costs
-        the floor's damage every beat."""
-        if not f.hurting_floor or f.dry_ground is None or not f.clearance:
-            return None
-        heading = self._step_heading(f, relative_bearing(f.pose, *f.dry_ground))
-        return None if heading is None else self._step(heading, turn_deg)
 
     def _keep_away(self, e: Enemy) -> float:
         """How far a melee-only enemy is kept: its reach plus the ground it covers in MELEE_LEAD_S."""
@@ -375,15 +361,9 @@ class Actuator:
         if likely:
             e = likely[0]
             target = f"toward {e.kind} #{e.id} {self.units.metres(e.distance):.1f} m {_side(e.bearing_deg)}"
-            motion, detail, key = Motion(0.0, 0.0, e.bearing_deg), "most likely responsible: facing the pilot, in range", f"enemy {e.id}"
-        else:
-            turn = 45.0 * self._scan_side
-            target, detail, key = "no suspect on the radar", f"scanning {'left' if turn > 0 else 'right'}", "scan"
-            motion = Motion(0.0, 0.0, turn)
-        off = self._off_the_floor(f, motion.turn_deg)
-        if off is not None:
-            motion, detail = off, f"{detail}; stepping off the floor that hurts"
-        return motion, target, detail, key
+            return Motion(0.0, 0.0, e.bearing_deg), target, "most likely responsible: facing the pilot, in range", f"enemy {e.id}"
+        turn = 45.0 * self._scan_side
+        return Motion(0.0, 0.0, turn), "no suspect on the radar", f"scanning {'left' if turn > 0 else 'right'}", "scan"
 
     def _fetch(self, f: Facts, goal: Goal, p: Pickup | None) -> tuple[Motion, str, str, str]:
         if p is None:

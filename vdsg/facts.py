@@ -128,9 +128,6 @@ class Facts:
     # so nothing to turn and look for. False where the engine has no such floors.
     hurting_floor: bool = False
     hurt_by_floor: bool = False
-    # On such a floor: the nearest point, straight over open ground, where the floor does not hurt
-    # (None: none known near, or not on such a floor).
-    dry_ground: tuple[float, float] | None = None
 
     @property
     def carried(self) -> frozenset[Weapon]:

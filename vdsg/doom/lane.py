@@ -45,36 +45,12 @@ class DoomLaneSituation:
 class GridGround:
     """Open ground around the pilot, from the navigator's grid (the situation report's Ground)."""
 
-    def __init__(self, nav: Navigator, hurting: frozenset[int] = frozenset()) -> None:
+    def __init__(self, nav: Navigator) -> None:
         self.nav = nav
-        # The cells whose centre lies in a sector whose floor hurts (vdsg/doom/floors.py).
-        sectors = nav.source.doom_grid.centre_sector.reshape(-1)
-        self._hurting = np.isin(sectors, np.fromiter(hurting, dtype=np.int64, count=len(hurting)))
-
-    def dry(self, pose: Pose, bearings_deg: tuple[float, ...], horizon: float) -> tuple[float | None, ...]:
-        """How far along each bearing (relative to the heading) the first open cell whose floor does
-        not hurt lies, over open cells all the way; None where a closed cell or the horizon comes first."""
-        ok, flat, d = self._rays(pose, bearings_deg, horizon)
-        if d.size == 0:
-            return tuple(None for _ in bearings_deg)
-        dry = ok & ~self._hurting[flat]
-        blocked_before = np.cumsum(~ok, axis=1) > 0
-        found = dry & ~blocked_before
-        first = np.argmax(found, axis=1)
-        return tuple(float(d[i]) if found[k, i] else None for k, i in enumerate(first))
 
     def rooms(self, pose: Pose, bearings_deg: tuple[float, ...], horizon: float) -> tuple[float, ...]:
         """How far (up to `horizon`) the cells stay open along each bearing relative to the heading,
         sampled every half cell (all bearings at once: one look at the grid's open cells)."""
-        ok, _, d = self._rays(pose, bearings_deg, horizon)
-        step = self.nav.grid.cell / 2
-        first_closed = np.where(ok.all(axis=1), d.size, np.argmin(ok, axis=1))
-        room = np.where(first_closed == d.size, horizon, first_closed * step)  # the last open sample
-        return tuple(float(r) for r in room)
-
-    def _rays(self, pose: Pose, bearings_deg: tuple[float, ...], horizon: float):
-        """Samples every half cell along each bearing: whether each is an open cell, its flat
-        index, and the sample distances."""
         grid = self.nav.grid
         open_cells = grid.open_cells(key_mask(self.nav.keys_held))
         step = grid.cell / 2
@@ -84,7 +60,10 @@ class GridGround:
         iy = np.floor((pose.y + d * np.sin(a) - grid.origin[1]) / grid.cell).astype(np.int64)
         inside = (ix >= 0) & (ix < grid.nx) & (iy >= 0) & (iy < grid.ny)
         flat = np.where(inside, iy * grid.nx + ix, 0)
-        return inside & open_cells[flat], flat, d  # (B, S), (B, S), (S,)
+        ok = inside & open_cells[flat]  # (B, S)
+        first_closed = np.where(ok.all(axis=1), d.size, np.argmin(ok, axis=1))
+        room = np.where(first_closed == d.size, horizon, first_closed * step)  # the last open sample
+        return tuple(float(r) for r in room)
 
 
 def doom_lane(cfg, engine) -> Lane:
@@ -96,9 +75,9 @@ def doom_lane(cfg, engine) -> Lane:
     if nav is not None:
         nav.watch_decisions = watch_decisions(engine.units, nav.source.slowest_cycle_tics())
         nav.source.tics_per_decision = engine.units.tics_per_decision
-    hurting = hurting_sectors(nav.source.map) if nav is not None else frozenset()
-    report = DoomSituation(engine.units, ground=GridGround(nav, hurting) if nav is not None else None,
-                           fast_monsters=fast_monsters(engine.skill), hurting_sectors=hurting)
+    report = DoomSituation(engine.units, ground=GridGround(nav) if nav is not None else None,
+                           fast_monsters=fast_monsters(engine.skill),
+                           hurting_sectors=hurting_sectors(nav.source.map) if nav is not None else frozenset())
     if nav is not None:
         report.set_reachability(lambda pickup_id: pickup_id not in nav.memory.given_up)
     situation = DoomLaneSituation(report, nav)

@@ -85,11 +85,6 @@ class Ground(Protocol):
 
     def rooms(self, pose: Pose, bearings_deg: tuple[float, ...], horizon: float) -> tuple[float, ...]: ...
 
-    def dry(self, pose: Pose, bearings_deg: tuple[float, ...], horizon: float) -> tuple[float | None, ...]:
-        """How far along each bearing open ground whose floor does not hurt begins (None: not
-        within the horizon over open ground)."""
-        ...
-
 
 @dataclass
 class DoomSituation:
@@ -100,7 +95,6 @@ class DoomSituation:
     radar_range_m: float = 30.0
     retreat_room_m: float = 1.5  # ground behind: this much open straight back
     clearance_m: float = 3.0  # how far to look for open ground along CLEARANCE_BEARINGS
-    dry_ground_m: float = 10.0  # how far, on a floor that hurts, to look for one that does not
     fast_monsters: bool = False  # the skill's fast monsters (Nightmare): the kinds marked fast walk twice as fast
     _last_damage_taken: float = 0.0
     _keys_held: set[str] = field(default_factory=set)
@@ -176,21 +170,7 @@ class DoomSituation:
             cover=cover,
             hurting_floor=hurting,
             hurt_by_floor=by_floor,
-            dry_ground=self._dry_ground(pose) if hurting else None,
         )
-
-    def _dry_ground(self, pose: Pose) -> tuple[float, float] | None:
-        """The nearest point, straight along one of CLEARANCE_BEARINGS over open ground, where the
-        floor does not hurt (None: none within dry_ground_m, or no ground to ask)."""
-        if self.ground is None:
-            return None
-        found = self.ground.dry(pose, CLEARANCE_BEARINGS, self.dry_ground_m * self.units.units_per_metre)
-        near = [(d, b) for d, b in zip(found, CLEARANCE_BEARINGS) if d is not None]
-        if not near:
-            return None
-        d, b = min(near)
-        a = math.radians(pose.angle_deg + b)
-        return (pose.x + d * math.cos(a), pose.y + d * math.sin(a))
 
     def _floor(self, detail: DoomDetail, tic: int, hit: bool) -> tuple[bool, bool]:
         """Whether the pilot stands on a floor that hurts, and whether a hit this decision came on
