@@ -3,10 +3,9 @@
 Each goal has one behaviour: ATTACK aims and fires the best permitted weapon; DODGE steps across
 a projectile's line, firing; RETREAT backs away facing the enemy (to cover from hit-scanners when
 there is one), firing, never along an incoming projectile's line; HEAL and RESUPPLY go to the pickup;
-SEARCH turns toward the enemy most likely responsible, moving on along the route as it turns;
-EXPLORE follows the route. The actuator reads the orders' removal mask only to *prefer* what is
-permitted (a weapon whose select is not removed, standing still when moving on is removed); the
-spec's mask, applied after it, is what enforces the orders.
+SEARCH turns toward the enemy most likely responsible; EXPLORE follows the route. The actuator
+reads the orders' removal mask only to *prefer* what is permitted (a weapon whose select is not
+removed); the spec's mask, applied after it, is what enforces the orders.
 """
 
 from __future__ import annotations
@@ -38,8 +37,6 @@ MELEE_LEAD_S = 0.5
 ALONG_LINE_DEG = 22.5
 # A step within this angle of an enemy's bearing is a step toward it.
 TOWARD_DEG = 50.0
-# SEARCH keeps moving along the route while it turns toward the likely shooter (or scans).
-SEARCH_ON_THE_MOVE = True
 
 
 @dataclass(frozen=True)
@@ -177,7 +174,7 @@ class Actuator:
         if goal is Goal.RETREAT:
             return self._retreat(f)
         if goal is Goal.SEARCH:
-            return self._search(f, adm)
+            return self._search(f)
         if goal is Goal.HEAL:
             return self._fetch(f, goal, best_health(f, self.units.units_per_metre))
         if goal is Goal.RESUPPLY:
@@ -359,36 +356,14 @@ class Actuator:
         motion = replace(self._step(heading, e.bearing_deg), trigger=self._can_shoot(f, e))
         return motion, target, f"backing {_side(heading)}", f"enemy {e.id}"
 
-    def _search(self, f: Facts, adm: Admission) -> tuple[Motion, str, str, str]:
-        """Turn toward the enemy most likely responsible (or scan), moving on along the route as it
-        turns: standing still to look is standing still under fire."""
+    def _search(self, f: Facts) -> tuple[Motion, str, str, str]:
         likely = suspects(f, self.units.units_per_metre)
         if likely:
             e = likely[0]
             target = f"toward {e.kind} #{e.id} {self.units.metres(e.distance):.1f} m {_side(e.bearing_deg)}"
-            motion, detail, key = Motion(0.0, 0.0, e.bearing_deg), "most likely responsible: facing the pilot, in range", f"enemy {e.id}"
-        else:
-            turn = 45.0 * self._scan_side
-            target, detail, key = "no suspect on the radar", f"scanning {'left' if turn > 0 else 'right'}", "scan"
-            motion = Motion(0.0, 0.0, turn)
-        moving = None if adm.removed[Button.FORWARD] else self._on_the_way(f, motion.turn_deg)
-        if moving is not None:
-            motion, way = moving
-            detail = f"{detail}; moving on along the route as it turns ({way})"
-        return motion, target, detail, key
-
-    def _on_the_way(self, f: Facts, turn_deg: float) -> tuple[Motion, str] | None:
-        """A running step toward the route's next waypoint while turning by `turn_deg`, and the
-        route's sentence; None with no route, or when the route holds position (a lift, a door)."""
-        if self.router is None or not SEARCH_ON_THE_MOVE:
-            return None
-        steer = self.router.steer(f, Goal.EXPLORE, None)
-        if steer.wait or steer.waypoint is None:
-            return None
-        if math.hypot(steer.waypoint[0] - f.pose.x, steer.waypoint[1] - f.pose.y) < self.units.player_radius:
-            return None
-        way = relative_bearing(f.pose, *steer.waypoint)
-        return replace(self._step(way, turn_deg), use=steer.use_now), steer.reason
+            return Motion(0.0, 0.0, e.bearing_deg), target, "most likely responsible: facing the pilot, in range", f"enemy {e.id}"
+        turn = 45.0 * self._scan_side
+        return Motion(0.0, 0.0, turn), "no suspect on the radar", f"scanning {'left' if turn > 0 else 'right'}", "scan"
 
     def _fetch(self, f: Facts, goal: Goal, p: Pickup | None) -> tuple[Motion, str, str, str]:
         if p is None:
