@@ -115,17 +115,35 @@ class RecordWriter:
         entry["prev"] = self._prev
         data = json.dumps(entry, separators=(",", ":"), allow_nan=False).encode()
         buffer = memoryview(data + b"\n")
+        before = (self._prev, self.lines, self.size)
+        after = (line_hash(data), self.lines + 1, self.size + len(data) + 1)
         try:
             while buffer:
                 buffer = buffer[os.write(self._fd, buffer):]
+            self._prev, self.lines, self.size = after
         except OSError as exc:
             self._broken = self._failure(exc)
             self._undo_partial_line()
             raise RecordError(self._broken) from None
-        self._prev = line_hash(data)
-        self.lines += 1
-        self.size += len(data) + 1
+        except BaseException:
+            # An interrupt (Ctrl-C, the bench's stop signal) raised by a handler between two bytecodes:
+            # the line may be wholly written with the chain not yet moved on, or half written. The
+            # file says which, so the summary written next still chains onto the last whole line.
+            self._settle(before, after)
+            raise
         return data
+
+    def _settle(self, before: tuple[str, int, int], after: tuple[str, int, int]) -> None:
+        try:
+            written = os.fstat(self._fd).st_size
+        except OSError:
+            written = before[2]
+        if written == after[2]:
+            self._prev, self.lines, self.size = after
+        else:
+            self._prev, self.lines, self.size = before
+            if written != before[2]:
+                self._undo_partial_line()
 
     def _failure(self, exc: OSError) -> str:
         if exc.errno == errno.ENOSPC:

@@ -70,17 +70,22 @@ class Hooks:
     on_finish: list[Callable[[dict], None]] = field(default_factory=list)
 
 
+# The signals by which an operator or a host stops a run (the bench stops its workers with SIGUSR1).
+STOPPING_SIGNALS = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP, signal.SIGUSR1, signal.SIGUSR2)
+
+
 @contextmanager
 def signals_held():
-    """Hold SIGINT and SIGTERM off for a few statements: a Ctrl-C arriving inside is raised at the
-    end, so a decision line written is always a decision counted (and one not counted is never
-    written). Only the main thread can swap handlers; elsewhere this holds nothing."""
+    """Hold the stopping signals off for a few statements: a Ctrl-C (or a host's stop request, such
+    as the bench's SIGUSR1) arriving inside is raised at the end, so a decision line written is
+    always a decision counted (and one not counted is never written). Only signals with a Python
+    handler are held; only the main thread can swap handlers, elsewhere this holds nothing."""
     if threading.current_thread() is not threading.main_thread():
         yield
         return
     caught: list[int] = []
     held = {}
-    for sig in (signal.SIGINT, signal.SIGTERM):
+    for sig in STOPPING_SIGNALS:
         handler = signal.getsignal(sig)
         if callable(handler):
             held[sig] = handler

@@ -6,6 +6,7 @@ import contextlib
 import errno
 import json
 import os
+import signal
 import stat
 import subprocess
 import sys
@@ -14,8 +15,11 @@ from pathlib import Path
 import pytest
 
 from vdsg.audit import FAILED, PASSED, TORN, UNREADABLE, audit
+from vdsg.bench.worker import STOP_SIGNAL
 from vdsg.cli import main
 from vdsg.errors import RecordError
+from vdsg.record import GENESIS, RecordWriter, line_hash
+from vdsg.record_lines import NoteLine
 from vdsg.session import RunConfig, build_run
 from vdsg.signing import KeyFileError, generate, load_signer, load_verifier
 
@@ -131,6 +135,65 @@ def test_each_line_is_written_at_once_and_the_summary_is_fsynced(tmp_path, monke
     run.play()
     assert sizes == sorted(sizes) and sizes[0] > 0, "each decision line is on disk when the next stage runs"
     assert synced, "the summary was fsynced"
+
+
+@pytest.mark.parametrize("fraction", [1.0, 0.5], ids=["after-the-line", "mid-line"])
+def test_an_interrupt_during_a_write_leaves_a_chain_the_next_line_continues(tmp_path, monkeypatch, fraction):
+    """A handler's exception lands between two bytecodes: right after a line's bytes went out (the
+    chain not yet moved on), or between two pieces of one write. The next line still chains onto
+    the last whole line; a half line is cut."""
+    real_write = os.write
+    calls = []
+
+    def write(fd, data):
+        calls.append(1)
+        if len(calls) != 3:
+            return real_write(fd, data)
+        real_write(fd, bytes(data[: int(len(data) * fraction)]))
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr("vdsg.record.os.write", write)
+    path = tmp_path / "record.jsonl"
+    with RecordWriter(path) as writer:
+        for n in range(5):
+            try:
+                writer.write(NoteLine(text=f"line {n}"))
+            except KeyboardInterrupt:
+                pass
+    lines = path.read_bytes().split(b"\n")
+    assert lines.pop() == b"", "the file ends with a whole line"
+    assert len(lines) == (5 if fraction == 1.0 else 4) == writer.lines
+    assert [json.loads(line)["prev"] for line in lines] == [GENESIS] + [line_hash(line) for line in lines[:-1]]
+
+
+def test_the_bench_stop_signal_during_a_decision_line_leaves_an_auditable_record(tmp_path, monkeypatch):
+    """The bench's stop signal arrives as a decision line is written: the line is counted, and the
+    interrupted summary and end line follow it on the chain (the audit passes)."""
+    real_write = os.write
+    calls = []
+
+    def write(fd, data):
+        calls.append(1)
+        if len(calls) != 6:
+            return real_write(fd, data)
+        done = real_write(fd, data)
+        signal.raise_signal(STOP_SIGNAL)  # its handler runs at the next bytecode: the line is out
+        return done
+
+    def stop(signum, frame):
+        signal.signal(STOP_SIGNAL, signal.SIG_IGN)
+        raise KeyboardInterrupt
+
+    previous = signal.signal(STOP_SIGNAL, stop)
+    monkeypatch.setattr("vdsg.record.os.write", write)
+    path = tmp_path / "record.jsonl"
+    try:
+        summary = build_run(RunConfig(engine="fake", timeout_s=60.0, world=ARENA), record_path=path).play()
+    finally:
+        signal.signal(STOP_SIGNAL, previous)
+    report = audit(path)
+    assert summary["outcome"] == "interrupted" and len(calls) > 6
+    assert report.exit_code == PASSED and report.has_summary and report.decisions == summary["decisions"], report.sentence()
 
 
 # --- signed records --------------------------------------------------------------------------------
