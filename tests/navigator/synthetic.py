@@ -23,6 +23,7 @@ class Room:
     floor: float = 0.0
     ceiling: float = 128.0
     tag: int = 0
+    special: int = 0  # the sector's special (5: a floor that hurts 10 a beat)
 
     def contains(self, x: float, y: float) -> bool:
         return self.x0 < x < self.x1 and self.y0 < y < self.y1
@@ -59,7 +60,7 @@ def build_map(rooms: list[Room], specials: tuple[Special, ...] = (), things: tup
         line = _line(len(linedefs), seg, rooms, specials)
         if line is not None:
             linedefs.append(line)
-    sectors = tuple(Sector(i, r.floor, r.ceiling, 0, r.tag) for i, r in enumerate(rooms))
+    sectors = tuple(Sector(i, r.floor, r.ceiling, r.special, r.tag) for i, r in enumerate(rooms))
     placed = [Thing(0, 1, start[0], start[1], 0.0, ALL_SKILLS)]
     placed += [Thing(i + 1, t, x, y, 0.0, ALL_SKILLS) for i, (t, x, y) in enumerate(things)]
     vertices = tuple(sorted({ln.v1 for ln in linedefs} | {ln.v2 for ln in linedefs}))

@@ -93,12 +93,22 @@ def _deal_with(dg: DoomGrid, features: Features, path: list[int], i: int,
     resting_up = not moving and floor >= lift.high - 1.0
     on_lift = lift.sector in set(dg.sectors_of(path[0]).tolist())
     if on_lift and not resting_up:
-        if _rideable(dg, path[0], lift):
+        # Ride standing wholly on it where the path crosses such a cell: half on it, the pilot's
+        # centre may stand on the floor beside it (which may hurt), and a step aside leaves it.
+        aboard = _aboard(dg, path, i, lift)
+        if not _wholly_on(dg, path[0], lift) and (aboard is None or not _wholly_on(dg, path[aboard], lift)):
+            # The path crosses no cell wholly on it (it runs along its edge): while it rests at the
+            # bottom, step onto the one nearest the way on beyond the ride.
+            inside = _cells_wholly_on(dg, lift)
+            if inside and not moving and floor <= lift.low + 1.0:
+                bx, by = grid.centre(there)
+                best = min(inside, key=lambda c: math.dist(grid.centre(c), (bx, by)))
+                return Ahead(grid.centre(best), 0, "lift-board", False, lift=lift)
+        if _wholly_on(dg, path[0], lift) or (aboard is None or not _wholly_on(dg, path[aboard], lift)) \
+                and _rideable(dg, path[0], lift):
             return Ahead(pose, 0, "lift-ride", True, lift=lift, beyond=there)  # on it: it will carry the pilot
-        # Half on it, under a ceiling too low for the top of its travel: rising, the lift would
-        # meet the pilot's head and go back down. Step further onto it first.
-        aboard = next((j for j in range(1, i + 1) if lift.sector in set(dg.sectors_of(path[j]).tolist())
-                       and _rideable(dg, path[j], lift)), None)
+        # Half on it (under a ceiling too low for the top of its travel, the rising lift would meet
+        # the pilot's head and go back down): step further onto it first.
         if aboard is not None:
             return Ahead(grid.centre(path[aboard]), aboard, "lift-board", False, lift=lift)
     if not on_lift and lift.sector in set(dg.sectors_of(here).tolist()) and i > 0:
@@ -111,6 +121,25 @@ def _deal_with(dg: DoomGrid, features: Features, path: list[int], i: int,
             return Ahead(aim, i, "lift-call", False, lift=lift)
     touching = tuple(int(c) for c in dg.inc_cell[dg.inc_sector == lift.sector])
     return Ahead(grid.centre(here), i, "lift-wait", True, lift=lift, beyond=there, mechanism_cells=touching)
+
+
+def _wholly_on(dg: DoomGrid, cell: int, lift: Lift) -> bool:
+    """Standing in `cell`, the body overlaps the lift's sector and no other."""
+    return set(dg.sectors_of(cell).tolist()) == {lift.sector}
+
+
+def _cells_wholly_on(dg: DoomGrid, lift: Lift) -> list[int]:
+    """The free cells in which the body overlaps the lift's sector and no other."""
+    touching = np.unique(dg.inc_cell[dg.inc_sector == lift.sector])
+    return [int(c) for c in touching if _wholly_on(dg, int(c), lift)]
+
+
+def _aboard(dg: DoomGrid, path: list[int], i: int, lift: Lift) -> int | None:
+    """The path's first cell up to `i` (after the pilot's) to ride the lift from: one wholly on it
+    if the path crosses one, else the first on it that leaves the headroom (None: neither)."""
+    on = [j for j in range(1, i + 1) if lift.sector in set(dg.sectors_of(path[j]).tolist())
+          and _rideable(dg, path[j], lift)]
+    return next((j for j in on if _wholly_on(dg, path[j], lift)), on[0] if on else None)
 
 
 def _rideable(dg: DoomGrid, cell: int, lift: Lift) -> bool:

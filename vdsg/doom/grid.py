@@ -27,6 +27,7 @@ from typing import Iterable
 
 import numpy as np
 
+from vdsg.doom.floors import floor_damage
 from vdsg.doom.doors import DOOM_USE_RANGE, Features
 from vdsg.navigator.geometry import points_near_segments, scanline_crossings
 from vdsg.navigator.grid import BASE_COST, DIRECTIONS, KEY_BITS, Body, Grid
@@ -56,6 +57,9 @@ DOOM_ITEM_RADIUS = 20.0
 DOOR_ENTER_COST = 3
 LIFT_ENTER_COST = 2
 LIFT_DEPENDENT_COST = 48
+# Entering a cell whose floor hurts costs one straight step more per 5 points of its beat's damage
+# (nukage's 10: a route up to three times as long stays dry, rather than wade).
+HURTING_FLOOR_COST_PER_5 = 2
 PAD_CELLS = 2
 
 # Solid things that stand on the floor, by editor number → radius (from vizdoom.pk3's
@@ -203,8 +207,13 @@ class DoomGrid:
         touches_door = np.zeros(grid.size, dtype=bool)
         touches_door[self.inc_cell[self.door_sector[self.inc_sector]]] = True
         self.touches_door = touches_door
+        # A floor hurts the player whose centre stands on it (vdsg/doom/floors.py): the cell's centre sector.
+        hurts = np.array([floor_damage(s.special) for s in self.map.sectors] + [0], dtype=np.int64)
+        hurting = hurts[self.centre_sector.reshape(-1)]  # index -1 (no sector): the appended 0
+        grid.hurts = (hurting > 0).reshape(grid.ny, grid.nx)
         self.enter_cost = (np.where(touches_door, DOOR_ENTER_COST, 0)
-                           + np.where(touches_lift, LIFT_ENTER_COST, 0)).astype(np.int64)
+                           + np.where(touches_lift, LIFT_ENTER_COST, 0)
+                           + HURTING_FLOOR_COST_PER_5 * (hurting // 5)).astype(np.int64)
 
     # ----- heights per cell and edges ----------------------------------------------------------
 

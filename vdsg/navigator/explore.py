@@ -4,6 +4,8 @@ Exploring has a purpose when the caller names places it wants to reach but canno
 (the level plan's steps: a key, a switch): the nearest unvisited cell within TOWARD_CELLS of one
 of them is tried first, so the pilot uncovers the way there before sweeping elsewhere.
 
+A cell whose floor hurts (the map source's `Grid.hurts`) is never a target.
+
 The path found is kept as a fixed route while the pilot follows it, the cell stays unvisited and
 its patience lasts, so a far target costs one search, not one per decision. When no unvisited cell
 is reachable a new lap begins, unless the pilot's start cell reaches so little of the level that
@@ -44,7 +46,9 @@ class Explorer:
         kept = self._keep(start, keys, decision)
         if kept is not None:
             return kept
-        open_cells = self.grid.open_cells(keys)
+        # A floor that hurts is no place to explore: what it holds is seen from its dry edge, and
+        # walking it cell by cell is how a pit's beats kill (the route still crosses it).
+        open_cells = self.grid.open_cells(keys) & ~self.grid.hurts.reshape(-1)
         for point, words in toward:
             near = self._near(point)
             if near is None:

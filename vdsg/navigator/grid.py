@@ -74,6 +74,8 @@ class Grid:
     lock[r, c]      key bits of which one must be held to enter (0: no key needed)
     edge_cost[d,r,c] planning cost of that move (BASE_COST plus the rasteriser's penalties)
     learned[r, c]   blocked because the pilot could not make progress into it (evidence)
+    hurts[r, c]     the floor there hurts the body standing on it (the map source says so; the
+                    route pays more to enter it, and exploring never chooses it as a target)
     """
 
     def __init__(self, origin: tuple[float, float], cell: float, shape: tuple[int, int]):
@@ -87,6 +89,7 @@ class Grid:
         self.edge_cost = np.broadcast_to(np.array(BASE_COST, dtype=np.int64)[:, None, None],
                                          (8, *shape)).copy()
         self.learned = np.zeros(shape, dtype=bool)
+        self.hurts = np.zeros(shape, dtype=bool)
         self.version = 0
         self.loosened_at = 0  # the last version at which an edge appeared or got cheaper
         self._passable_cache: tuple[tuple[int, int], np.ndarray] | None = None
