@@ -55,6 +55,35 @@ def test_a_remote_switch_is_walked_to_pressed_and_seen_done():
     assert nav.plan(x, y, facing).target_kind == "exit"
 
 
+def test_a_press_the_engine_did_not_take_is_pressed_again():
+    rooms, specials = _door_between(tag=7)
+    specials.append(Special(0, 96, 0, 160, 103, tag=7, front=0))
+    nav = _navigator(rooms, specials)
+    x, y, facing = _at_step(nav)
+    notes = [n for _ in range(2) for n in nav.plan(x, y, facing).notes]
+    assert any("plan step 1 done" in n and "pressed" in n for n in notes)
+    state = nav.source.progress.states[0]
+    for _ in range(nav.source.answer_within() + 1):  # looked at, the door never moves
+        nav.source.update_heights([(1, 0.0, 0.0)])
+        notes += nav.plan(x + 64, y, facing).notes
+    assert any("plan step 1 again: pressed, but nothing it moves moved" in n for n in notes)
+    assert not state.done and state.again == 1
+    plans = [nav.plan(x, y, facing) for _ in range(3)]
+    assert "using it" in plans[0].reason and any(p.use_now for p in plans)  # pressed once more
+
+
+def test_a_press_whose_door_moved_stays_done():
+    rooms, specials = _door_between(tag=7)
+    specials.append(Special(0, 96, 0, 160, 103, tag=7, front=0))
+    nav = _navigator(rooms, specials)
+    x, y, facing = _at_step(nav)
+    for _ in range(2):
+        nav.plan(x, y, facing)
+    nav.source.update_heights([(1, 0.0, 8.0)])  # the door began to open
+    notes = [n for _ in range(nav.source.answer_within() + 1) for n in nav.plan(x, y, facing).notes]
+    assert nav.source.progress.states[0].done and not any("again" in n for n in notes)
+
+
 def test_a_keyed_door_sends_the_pilot_for_its_key():
     rooms, specials = _door_between(special_on_faces=26)
     nav = _navigator(rooms, specials, things=((5, 200, 200),))

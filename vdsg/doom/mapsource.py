@@ -67,7 +67,7 @@ class DoomMapSource:
         self.level_plan, planner = precheck(doom_map, skill, self.body)
         self.machinery = planner.machinery
         self.use = UseButton(self.doom_grid, self.features)
-        self.progress = PlanProgress(self.level_plan, self.machinery, self.doom_grid)
+        self.progress = PlanProgress(self.level_plan, self.machinery, self.doom_grid, self.answer_within())
 
     @classmethod
     def from_wad(cls, iwad: str, map_name: str, pwads: Sequence[str] = (), skill: int = 3,
@@ -83,7 +83,7 @@ class DoomMapSource:
         """A fresh USE state and the map's own sector heights."""
         self.use = UseButton(self.doom_grid, self.features)
         self.update_heights((s.index, s.floor, s.ceiling) for s in self.map.sectors)
-        self.progress = PlanProgress(self.level_plan, self.machinery, self.doom_grid)
+        self.progress = PlanProgress(self.level_plan, self.machinery, self.doom_grid, self.answer_within())
 
     def observe(self, detail, decision: int) -> Observed:
         """The live sector heights of DoomDetail, looked at every HEIGHTS_EVERY decisions."""
@@ -120,6 +120,11 @@ class DoomMapSource:
     def give_up_step(self, target: Target, why: str) -> None:
         if target.kind == "step":
             self.progress.skip(target.payload.index, why)
+
+    def answer_within(self) -> int:
+        """Observations after a press within which a sector it moves must have moved: a second of
+        the engine's game time, in decisions, plus the interval between two looks at the heights."""
+        return math.ceil(UNITS.tics_per_second / self.tics_per_decision) + HEIGHTS_EVERY
 
     def wait_limit(self, ahead: Ahead) -> int | None:
         """How many decisions holding position for the door or lift ahead may last: its

@@ -6,7 +6,8 @@ done when what it was for has happened:
 
 - a key: the key is held;
 - a switch or a door to push: USE was pressed facing its line, or a sector it moves has left
-  its starting heights (read with `Machinery.state_of`);
+  its starting heights (read with `Machinery.state_of`); a press after which nothing it moves has
+  moved within `answer_within` observations is undone (the engine did not take it);
 - a line to cross, a teleporter: the pilot's centre crossed the line between two decisions (a
   teleporter: or the pilot stands in its destination sector), or a sector it moves has moved;
 - a wall to shoot: a sector it moves has moved.
@@ -41,6 +42,12 @@ AGAIN_AT_MOST = 2
 # be gone — and at most RETRIES_AT_MOST times; a step done in between clears every skip at once.
 RETRY_AFTER = 2 * DEFAULT_WATCH_DECISIONS
 RETRIES_AT_MOST = 3
+# A press is counted when USE went out facing the step's line, but the engine may not have taken it
+# (the use ray turned off the line mid-press, or fell short). A door or lift starts moving on the
+# tic after a press it takes, so a press after which none of its sectors' heights has changed in
+# this many observations (the map source's own count: a second of game time and a look at the
+# live heights) is undone and the switch pressed again (at most AGAIN_AT_MOST times).
+ANSWER_WITHIN_DEFAULT = 13  # DOOM at 4 tics a decision: ceil(35 / 4) + a look every 4 (mapsource.answer_within)
 
 
 @dataclass
@@ -57,13 +64,17 @@ class StepState:
     again: int = 0  # times set off again (at most AGAIN_AT_MOST)
     skipped_at: int = 0  # the observation it was last skipped at
     retries: int = 0  # times tried again after a skip with no other step done (at most RETRIES_AT_MOST)
+    pressed_at: int | None = None  # the observation a press counted it done, until a sector moved
+    pressed_heights: tuple[tuple[float, float], ...] = ()  # its sectors' heights at that press
 
 
 class PlanProgress:
     """One episode's progress along one level plan."""
 
-    def __init__(self, plan: Plan, machinery: Machinery, dg: DoomGrid) -> None:
+    def __init__(self, plan: Plan, machinery: Machinery, dg: DoomGrid,
+                 answer_within: int = ANSWER_WITHIN_DEFAULT) -> None:
         self.plan, self.machinery, self.dg = plan, machinery, dg
+        self.answer_within = answer_within
         self.states = [StepState(s, i) for i, s in enumerate(plan.steps)]
         self._start = {s.index: (float(s.floor), float(s.ceiling)) for s in dg.map.sectors}
         self._last: tuple[float, float] | None = None
@@ -102,6 +113,7 @@ class PlanProgress:
         self.observations += 1
         self._note_use(x, y)
         self._undo_returned()
+        self._undo_unanswered()
         self._retry_skipped()
         for state in self.states:
             if state.done:
@@ -110,6 +122,8 @@ class PlanProgress:
             if how:
                 state.done, state.how = True, how
                 state.seen_moved = bool(state.step.sectors) and self._moved(state.step.sectors)
+                if how == "pressed" and state.step.sectors:
+                    state.pressed_at, state.pressed_heights = self.observations, self._heights(state.step.sectors)
                 self.notes.append(f"plan step {state.index + 1} done: {state.step.words} ({how})")
                 for other in self.states:  # a step done: replan, skipped steps are tried again
                     other.skipped, other.retries = False, 0
@@ -150,6 +164,31 @@ class PlanProgress:
                 last_time = "; the last time" if state.again == AGAIN_AT_MOST else ""
                 self.notes.append(f"plan step {state.index + 1} again: its sectors went back before"
                                   f" step {later.index + 1} was done{last_time}")
+
+    def _undo_unanswered(self) -> None:
+        """A step counted done by a press after which none of its sectors has moved within
+        `answer_within` observations is to be pressed again: the engine did not take the press.
+        Not once a later step is done (it served), nor more than AGAIN_AT_MOST times."""
+        for i, state in enumerate(self.states):
+            if not state.done or state.pressed_at is None:
+                continue
+            if self._heights(state.step.sectors) != state.pressed_heights:
+                state.pressed_at = None  # it moved: the press was taken
+                continue
+            waited = self.observations - state.pressed_at
+            later = self.states[i + 1] if i + 1 < len(self.states) else None
+            if waited < self.answer_within or (later is not None and later.done):
+                continue
+            state.pressed_at = None
+            if state.again >= AGAIN_AT_MOST:
+                continue
+            state.done, state.how, state.seen_moved, state.entered = False, "", False, False
+            state.again += 1
+            self.notes.append(f"plan step {state.index + 1} again: pressed, but nothing it moves moved in "
+                              f"{waited} decisions (the engine did not take the press)")
+
+    def _heights(self, sectors) -> tuple[tuple[float, float], ...]:
+        return tuple((float(self.dg.floors[s]), float(self.dg.ceilings[s])) for s in sectors)
 
     def _done_how(self, step: Step, last, now, keys_held, pressed_line) -> str:
         if step.kind == "key":
