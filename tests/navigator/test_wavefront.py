@@ -131,3 +131,27 @@ def test_a_repaired_field_equals_a_fresh_search_after_tightening(seed, cuts):
     repaired = repair_backward(old, edges, grid.offsets, costs)
     open_now = grid.open_cells(0)
     assert np.array_equal(np.where(open_now, repaired.dist, INF), np.where(open_now, fresh.dist, INF))
+
+
+def test_a_second_goal_no_cell_of_which_was_reached_is_answered_without_searching_again():
+    from vdsg.navigator.route import Router
+    grid = Grid((0.0, 0.0), 16.0, (10, 30))
+    grid.free[1:-1, 1:13] = True  # a room; the cells east of it are walled off
+    grid.free[1:-1, 15:-1] = True
+    grid.edges[:] = True
+    grid.seal_border()
+    router = Router(grid)
+    start = grid.flat(grid.cell_of(24, 72))
+    walled = np.zeros(grid.size, dtype=bool)
+    walled[grid.flat(grid.cell_of(24 + 16 * 20, 72))] = True
+    assert router.nearest(start, walled, 0) is None and router.searches == 1
+    reached = router.last_reached
+    other = np.zeros(grid.size, dtype=bool)
+    other[grid.flat(grid.cell_of(24 + 16 * 18, 40))] = True
+    assert router.nearest(start, other, 0) is None and router.searches == 1  # answered from the first
+    assert router.last_reached == reached
+    inside = np.zeros(grid.size, dtype=bool)
+    inside[grid.flat(grid.cell_of(24 + 16 * 5, 72))] = True
+    assert router.nearest(start, inside, 0)[0] == int(np.flatnonzero(inside)[0]) and router.searches == 2
+    grid.touch()  # the grid changed: searched again
+    assert router.nearest(start, other, 0) is None and router.searches == 3

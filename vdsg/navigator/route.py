@@ -110,6 +110,10 @@ class Router:
     searches: int = 0  # how many wavefronts were run (for the benchmark and the tests)
     last_reached: int = 0  # cells reached by the last `nearest` search that found nothing
     repairs: int = 0  # how many cached fields were repaired instead of searched again
+    # The cells the last `nearest` search that found nothing reached (it ran to completion), with
+    # the start, keys and grid version it was run at: another goal from the same start at the same
+    # version that holds none of them is answered None without searching again.
+    _reached: tuple[int, int, int, np.ndarray] | None = None
 
     def forget(self) -> None:
         self._cache.clear()
@@ -158,12 +162,17 @@ class Router:
     def nearest(self, start: int, goal: np.ndarray, keys: int) -> tuple[int, int, Field] | None:
         """The goal cell (flat bool mask) cheapest to reach from `start`, its cost and the forward
         field that found it; None when no goal cell is reachable."""
+        known = self._reached
+        if known is not None and known[:3] == (start, keys, self.grid.version) and not (goal & known[3]).any():
+            return None  # the same search would reach the same cells and stop at none of them
         edges = self.grid.passable_edges(keys)
         self.searches += 1
         result = forward_field(edges, self.grid.offsets, start, self.grid.edge_cost.reshape(8, -1),
                                goal=goal)
         if result.stopped_at is None:
-            self.last_reached = int((result.dist < INF).sum())
+            reached = result.dist < INF
+            self.last_reached = int(reached.sum())
+            self._reached = (start, keys, self.grid.version, reached)
             return None
         return result.stopped_at, int(result.dist[result.stopped_at]), result
 
