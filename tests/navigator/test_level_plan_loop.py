@@ -102,6 +102,20 @@ def _lift_map():
     return rooms, specials
 
 
+def test_a_lift_learned_blocked_after_a_wait_in_vain_is_open_again_once_its_switch_is_pressed():
+    nav = _navigator(*_lift_map())
+    nav.plan(128, 128, 0.0)
+    lift_cells = nav.source.doom_grid.inc_cell[nav.source.doom_grid.inc_sector == 1]
+    nav.learn_blocked([nav.grid.unflat(int(c)) for c in lift_cells], protected_too=True)  # a wait in vain
+    nav._set_aside[nav.source.exit_targets[0].key] = nav.decision + 100
+    assert nav.grid.learned.any()
+    x, y, facing = _at_step(nav)
+    notes = [n for _ in range(2) for n in nav.plan(x, y, facing).notes]  # pressed: the step is done
+    assert any("plan step 1 done" in n for n in notes)
+    assert any("set off is open to the route again" in n for n in notes)
+    assert not nav.grid.learned.reshape(-1)[lift_cells].any() and not nav._set_aside
+
+
 def test_a_lift_switch_is_pressed_and_the_lowered_lift_counts_as_done():
     nav = _navigator(*_lift_map())
     nav.plan(128, 128, 0.0)

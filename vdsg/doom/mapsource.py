@@ -13,6 +13,8 @@ import pickle
 from collections import OrderedDict
 from typing import Iterable, Sequence
 
+import numpy as np
+
 from vdsg.doom.ahead import Ahead, look_ahead
 from vdsg.doom.adapter import UNITS
 from vdsg.doom.doors import Features, analyse, key_colour
@@ -113,6 +115,15 @@ class DoomMapSource:
     def plan_notes(self) -> list[str]:
         """What happened to the level plan since the last call (steps done or skipped)."""
         return self.progress.take_notes()
+
+    def cells_set_off(self) -> np.ndarray:
+        """The cells (flat) touching a door or lift a plan step set off since the last call: what
+        was learned blocked there (a wait for it in vain, a door met from behind) may pass now."""
+        sectors = self.progress.take_set_off()
+        dg = self.doom_grid
+        if not sectors:
+            return np.zeros(0, dtype=np.int64)
+        return np.unique(dg.inc_cell[np.isin(dg.inc_sector, sectors)])
 
     def plan_progress(self) -> str:
         return self.progress.progress_words()

@@ -79,6 +79,7 @@ class PlanProgress:
         self._start = {s.index: (float(s.floor), float(s.ceiling)) for s in dg.map.sectors}
         self._last: tuple[float, float] | None = None
         self.notes: list[str] = []  # what happened since the last `take_notes`
+        self._set_off: list[int] = []  # sectors of the steps done since the last `take_set_off`
         self._targets: dict[tuple[int, int], Target] = {}
         self.observations = 0
 
@@ -99,6 +100,11 @@ class PlanProgress:
         if not pending:
             return f"plan: all {len(self.states)} steps done"
         return f"plan: {done} of {len(self.states)} steps done, next {pending[0].step.words}"
+
+    def take_set_off(self) -> list[int]:
+        """The sectors moved by the steps that set off a line since the last call, once."""
+        sectors, self._set_off = self._set_off, []
+        return sectors
 
     def take_notes(self) -> list[str]:
         notes, self.notes = self.notes, []
@@ -125,6 +131,8 @@ class PlanProgress:
                 if how == "pressed" and state.step.sectors:
                     state.pressed_at, state.pressed_heights = self.observations, self._heights(state.step.sectors)
                 self.notes.append(f"plan step {state.index + 1} done: {state.step.words} ({how})")
+                if state.step.kind in ACTING_KINDS:
+                    self._set_off.extend(state.step.sectors)
                 for other in self.states:  # a step done: replan, skipped steps are tried again
                     other.skipped, other.retries = False, 0
 

@@ -200,6 +200,7 @@ class Navigator:
             self.coverage.visit(here.ix, here.iy)
         given_up: list[GiveUp] = []
         self._reopened(notes)
+        self._set_off(notes)
         start, choice = self._choose_from(starts, keys, wanted, given_up)
         if choice is None and self.grid.learned.any():
             notes.append(f"forgot {int(self.grid.learned.sum())} learned blocks: nothing was reachable")
@@ -264,6 +265,17 @@ class Navigator:
                     self.explorer.forget()
                     notes.append("the door that opened only from its other side stands open: "
                                  "the way through it open again")
+
+    def _set_off(self, notes: list[str]) -> None:
+        """A plan step that set off a door or lift (a switch pressed, a line crossed) unblocks the
+        cells learned blocked at it (`cells_set_off`, where the source says) and ends every
+        set-aside: a lift waited for in vain may come now that its switch is pressed."""
+        cells_of = getattr(self.source, "cells_set_off", None)
+        cells = cells_of() if cells_of is not None else ()
+        if len(cells) and self.grid.forget_blocked([self.grid.unflat(int(c)) for c in cells]):
+            self._set_aside.clear()
+            self.explorer.forget()
+            notes.append("the door or lift that step set off is open to the route again")
 
     def _waited_too_long(self, choice: Choice, notes: list[str]) -> bool:
         """The wait bound: True (after giving the target up and learning the way blocked, with a
