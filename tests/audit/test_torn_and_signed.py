@@ -137,22 +137,29 @@ def test_each_line_is_written_at_once_and_the_summary_is_fsynced(tmp_path, monke
     assert synced, "the summary was fsynced"
 
 
+def _write_differently(monkeypatch, nth: int, write_nth) -> list:
+    """The record's os.write as it is, but for its `nth` call, which `write_nth(real_write, fd,
+    data)` makes; returns the list the calls are counted in."""
+    real_write, calls = os.write, []
+
+    def write(fd, data):
+        calls.append(1)
+        return write_nth(real_write, fd, data) if len(calls) == nth else real_write(fd, data)
+
+    monkeypatch.setattr("vdsg.record.os.write", write)
+    return calls
+
+
 @pytest.mark.parametrize("fraction", [1.0, 0.5], ids=["after-the-line", "mid-line"])
 def test_an_interrupt_during_a_write_leaves_a_chain_the_next_line_continues(tmp_path, monkeypatch, fraction):
     """A handler's exception lands between two bytecodes: right after a line's bytes went out (the
     chain not yet moved on), or between two pieces of one write. The next line still chains onto
     the last whole line; a half line is cut."""
-    real_write = os.write
-    calls = []
-
-    def write(fd, data):
-        calls.append(1)
-        if len(calls) != 3:
-            return real_write(fd, data)
-        real_write(fd, bytes(data[: int(len(data) * fraction)]))
+    def cut_short(write, fd, data):
+        write(fd, bytes(data[: int(len(data) * fraction)]))
         raise KeyboardInterrupt
 
-    monkeypatch.setattr("vdsg.record.os.write", write)
+    _write_differently(monkeypatch, 3, cut_short)
     path = tmp_path / "record.jsonl"
     with RecordWriter(path) as writer:
         for n in range(5):
@@ -169,23 +176,18 @@ def test_an_interrupt_during_a_write_leaves_a_chain_the_next_line_continues(tmp_
 def test_the_bench_stop_signal_during_a_decision_line_leaves_an_auditable_record(tmp_path, monkeypatch):
     """The bench's stop signal arrives as a decision line is written: the line is counted, and the
     interrupted summary and end line follow it on the chain (the audit passes)."""
-    real_write = os.write
-    calls = []
-
-    def write(fd, data):
-        calls.append(1)
-        if len(calls) != 6:
-            return real_write(fd, data)
-        done = real_write(fd, data)
+    def then_stop(write, fd, data):
+        done = write(fd, data)
         signal.raise_signal(STOP_SIGNAL)  # its handler runs at the next bytecode: the line is out
         return done
+
+    calls = _write_differently(monkeypatch, 6, then_stop)
 
     def stop(signum, frame):
         signal.signal(STOP_SIGNAL, signal.SIG_IGN)
         raise KeyboardInterrupt
 
     previous = signal.signal(STOP_SIGNAL, stop)
-    monkeypatch.setattr("vdsg.record.os.write", write)
     path = tmp_path / "record.jsonl"
     try:
         summary = build_run(RunConfig(engine="fake", timeout_s=60.0, world=ARENA), record_path=path).play()

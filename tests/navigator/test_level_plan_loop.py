@@ -165,7 +165,7 @@ def test_a_lift_gone_back_up_before_the_next_step_is_pressed_again():
     plan = source.level_plan
     key = Step("key", None, None, "blue", (), ((540.0, 128.0),), None, (540.0, 128.0), 0, "the blue key")
     longer = Plan(True, False, [plan.steps[0], key, *plan.steps[1:]])
-    source.progress = PlanProgress(longer, source.machinery, source.doom_grid)
+    source.progress = PlanProgress(longer, source.machinery, source.doom_grid, source.answer_within())
     x, y, facing = _at_step(nav)
     nav.plan(x, y, facing)
     source.update_heights([(1, 0.0, 256.0)])  # down
@@ -182,7 +182,7 @@ def _lift_plan_with_a_key_after(nav):
     plan = source.level_plan
     key = Step("key", None, None, "blue", (), ((540.0, 128.0),), None, (540.0, 128.0), 0, "the blue key")
     source.progress = PlanProgress(Plan(True, False, [plan.steps[0], key, *plan.steps[1:]]),
-                                   source.machinery, source.doom_grid)
+                                   source.machinery, source.doom_grid, source.answer_within())
     return source
 
 

@@ -17,16 +17,21 @@ EXIT_SWITCH = 11
 LIFT = 62  # SR: lower, wait, rise
 
 
+def _with_the_lift_down(rooms, specials, start) -> Navigator:
+    """A navigator on the built map whose lift (sector 1) has been looked at twice: down and still."""
+    nav = Navigator(DoomMapSource(build_map(rooms, specials, start=start)))
+    down = [(1, 0.0, 256.0)]
+    nav.source.update_heights(down)
+    nav.source.update_heights(down)
+    return nav
+
+
 def _lift_under_a_low_ceiling() -> Navigator:
     rooms = [Room(0, 0, 256, 256, ceiling=72), Room(256, 0, 320, 256, floor=96, ceiling=256, tag=5),
              Room(320, 0, 576, 256, floor=96, ceiling=256)]
     specials = (Special(256, 96, 256, 160, LIFT, tag=5, front=0),
                 Special(576, 112, 576, 144, EXIT_SWITCH, front=2))
-    nav = Navigator(DoomMapSource(build_map(rooms, specials, start=(64, 128))))
-    down = [(1, 0.0, 256.0)]
-    nav.source.update_heights(down)
-    nav.source.update_heights(down)  # looked at twice: down and still
-    return nav
+    return _with_the_lift_down(rooms, specials, (64, 128))
 
 
 def test_half_on_a_lift_under_a_low_ceiling_the_pilot_steps_onto_it_first():
@@ -48,11 +53,7 @@ def _lift_in_a_pit() -> Navigator:
              Room(320, 0, 576, 256, floor=96, ceiling=256)]
     specials = (Special(256, 96, 256, 160, LIFT, tag=5, front=0),
                 Special(576, 112, 576, 144, EXIT_SWITCH, front=2))
-    nav = Navigator(DoomMapSource(build_map(rooms, specials, start=(64, 128))))
-    down = [(1, 0.0, 256.0)]
-    nav.source.update_heights(down)
-    nav.source.update_heights(down)
-    return nav
+    return _with_the_lift_down(rooms, specials, (64, 128))
 
 
 def test_half_on_a_lift_under_open_sky_the_pilot_still_steps_wholly_onto_it():
@@ -71,11 +72,7 @@ def _lift_beside_the_high_ground() -> Navigator:
     rooms = [Room(0, 0, 320, 128, ceiling=256, special=5), Room(0, 128, 64, 256, floor=96, ceiling=256, tag=5),
              Room(64, 128, 320, 256, floor=96, ceiling=256)]
     specials = (Special(0, 128, 64, 128, LIFT, tag=5, front=0), Special(320, 176, 320, 208, EXIT_SWITCH, front=2))
-    nav = Navigator(DoomMapSource(build_map(rooms, specials, start=(160, 64))))
-    down = [(1, 0.0, 256.0)]
-    nav.source.update_heights(down)
-    nav.source.update_heights(down)
-    return nav
+    return _with_the_lift_down(rooms, specials, (160, 64))
 
 
 def test_a_route_along_the_lifts_edge_still_rides_it_wholly_on_it():

@@ -77,7 +77,7 @@ def _deal_with(dg: DoomGrid, features: Features, path: list[int], i: int,
                 own = [ln for ln in door.use_lines if sector in (lines[ln].front, lines[ln].back)]
                 facing = [ln for ln in own if on_front_side(lines[ln], *pose)]
                 if own and not facing and not rising:
-                    touching = tuple(int(c) for c in dg.inc_cell[dg.inc_sector == sector])
+                    touching = tuple(int(c) for c in dg.cells_touching((sector,)))
                     return Ahead(grid.centre(here), i, "door", False, door=door, shut_cells=touching)
                 aim = _nearest_point_on_lines(dg, facing or door.use_lines, grid.centre(there))
                 return Ahead(aim, i + 1, "door", False, door=door, rising=rising)
@@ -96,16 +96,16 @@ def _deal_with(dg: DoomGrid, features: Features, path: list[int], i: int,
         # Ride standing wholly on it where the path crosses such a cell: half on it, the pilot's
         # centre may stand on the floor beside it (which may hurt), and a step aside leaves it.
         aboard = _aboard(dg, path, i, lift)
-        if not _wholly_on(dg, path[0], lift) and (aboard is None or not _wholly_on(dg, path[aboard], lift)):
+        wholly_here = _wholly_on(dg, path[0], lift)
+        crosses_wholly = aboard is not None and _wholly_on(dg, path[aboard], lift)
+        if not wholly_here and not crosses_wholly:
             # The path crosses no cell wholly on it (it runs along its edge): while it rests at the
             # bottom, step onto the one nearest the way on beyond the ride.
             inside = _cells_wholly_on(dg, lift)
             if inside and not moving and floor <= lift.low + 1.0:
-                bx, by = grid.centre(there)
-                best = min(inside, key=lambda c: math.dist(grid.centre(c), (bx, by)))
+                best = min(inside, key=lambda c: math.dist(grid.centre(c), grid.centre(there)))
                 return Ahead(grid.centre(best), 0, "lift-board", False, lift=lift)
-        if _wholly_on(dg, path[0], lift) or (aboard is None or not _wholly_on(dg, path[aboard], lift)) \
-                and _rideable(dg, path[0], lift):
+        if wholly_here or (not crosses_wholly and _rideable(dg, path[0], lift)):
             return Ahead(pose, 0, "lift-ride", True, lift=lift, beyond=there)  # on it: it will carry the pilot
         # Half on it (under a ceiling too low for the top of its travel, the rising lift would meet
         # the pilot's head and go back down): step further onto it first.
@@ -119,7 +119,7 @@ def _deal_with(dg: DoomGrid, features: Features, path: list[int], i: int,
         aim = _nearest_point_on_lines(dg, facing_us, pose)
         if math.hypot(aim[0] - pose[0], aim[1] - pose[1]) <= dg.body.use_range * 3:
             return Ahead(aim, i, "lift-call", False, lift=lift)
-    touching = tuple(int(c) for c in dg.inc_cell[dg.inc_sector == lift.sector])
+    touching = tuple(int(c) for c in dg.cells_touching((lift.sector,)))
     return Ahead(grid.centre(here), i, "lift-wait", True, lift=lift, beyond=there, mechanism_cells=touching)
 
 
@@ -130,8 +130,7 @@ def _wholly_on(dg: DoomGrid, cell: int, lift: Lift) -> bool:
 
 def _cells_wholly_on(dg: DoomGrid, lift: Lift) -> list[int]:
     """The free cells in which the body overlaps the lift's sector and no other."""
-    touching = np.unique(dg.inc_cell[dg.inc_sector == lift.sector])
-    return [int(c) for c in touching if _wholly_on(dg, int(c), lift)]
+    return [int(c) for c in dg.cells_touching((lift.sector,)) if _wholly_on(dg, int(c), lift)]
 
 
 def _aboard(dg: DoomGrid, path: list[int], i: int, lift: Lift) -> int | None:

@@ -367,6 +367,10 @@ class DoomGrid:
     def floor_of(self, flat: int) -> float:
         return float(self._heights["live"][flat])
 
+    def cells_touching(self, sectors) -> np.ndarray:
+        """The cells (flat, ascending) in which the body overlaps any of `sectors`."""
+        return np.unique(self.inc_cell[np.isin(self.inc_sector, list(sectors))])
+
     def sectors_of(self, flat: int) -> np.ndarray:
         lo = np.searchsorted(self.inc_cell, flat, side="left")
         hi = np.searchsorted(self.inc_cell, flat, side="right")

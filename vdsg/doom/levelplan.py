@@ -486,32 +486,30 @@ class LevelPlanner:
         without which it is not reached: only lines moving a sector of a gate beside it."""
         if region not in entered:
             return []
-        origins, fired = entered[region]
-        letting_in = {done[i][0].mech.line for i in adders.get(region, ()) if done[i][0].mech is not None}
         beside = {s for g in self._gates_of_region().get(region, ()) for s in self.regions.gates[g].sectors}
-        out = []
-        for line in sorted(self._effective(fired) - letting_in):
-            if not beside & set(self.machinery.mechanisms[line].heights):
-                continue
-            reach, _, _ = self._reach_tree(origins, fired - {line})
-            if region not in reach:
-                out.append(line)
-        return out
+        return self._lines_without_which(entered[region], adders.get(region, ()), done, beside,
+                                         lambda tree: region in tree[0])
 
     def _still_needed_cell(self, cell, cell_entered, cell_adders, done) -> list[int]:
         """The lines fired before gate cell `cell` was first reached, other than the ones that let
         it in, without which it is not reached: only lines moving a sector the cell touches."""
         if cell not in cell_entered:
             return []
-        origins, fired = cell_entered[cell]
-        letting_in = {done[i][0].mech.line for i in cell_adders.get(cell, ()) if done[i][0].mech is not None}
         touched = set(self.regions.doom_grid.sectors_of(cell).tolist())
+        return self._lines_without_which(cell_entered[cell], cell_adders.get(cell, ()), done, touched,
+                                         lambda tree: cell in tree[1])
+
+    def _lines_without_which(self, entered, adders, done, sectors, still_reached) -> list[int]:
+        """Of the lines fired when a place was first entered (`entered`: its origins and fired
+        lines), other than the ones its `adders` fired to let it in, those moving one of `sectors`
+        without which the reach tree no longer gets there (`still_reached(tree)` is False)."""
+        origins, fired = entered
+        letting_in = {done[i][0].mech.line for i in adders if done[i][0].mech is not None}
         out = []
         for line in sorted(self._effective(fired) - letting_in):
-            if not touched & set(self.machinery.mechanisms[line].heights):
+            if not sectors & set(self.machinery.mechanisms[line].heights):
                 continue
-            _, cells, _ = self._reach_tree(origins, fired - {line})
-            if cell not in cells:
+            if not still_reached(self._reach_tree(origins, fired - {line})):
                 out.append(line)
         return out
 

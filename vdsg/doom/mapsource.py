@@ -119,11 +119,7 @@ class DoomMapSource:
     def cells_set_off(self) -> np.ndarray:
         """The cells (flat) touching a door or lift a plan step set off since the last call: what
         was learned blocked there (a wait for it in vain, a door met from behind) may pass now."""
-        sectors = self.progress.take_set_off()
-        dg = self.doom_grid
-        if not sectors:
-            return np.zeros(0, dtype=np.int64)
-        return np.unique(dg.inc_cell[np.isin(dg.inc_sector, sectors)])
+        return self.doom_grid.cells_touching(self.progress.take_set_off())
 
     def plan_progress(self) -> str:
         return self.progress.progress_words()

@@ -42,12 +42,6 @@ AGAIN_AT_MOST = 2
 # be gone — and at most RETRIES_AT_MOST times; a step done in between clears every skip at once.
 RETRY_AFTER = 2 * DEFAULT_WATCH_DECISIONS
 RETRIES_AT_MOST = 3
-# A press is counted when USE went out facing the step's line, but the engine may not have taken it
-# (the use ray turned off the line mid-press, or fell short). A door or lift starts moving on the
-# tic after a press it takes, so a press after which none of its sectors' heights has changed in
-# this many observations (the map source's own count: a second of game time and a look at the
-# live heights) is undone and the switch pressed again (at most AGAIN_AT_MOST times).
-ANSWER_WITHIN_DEFAULT = 13  # DOOM at 4 tics a decision: ceil(35 / 4) + a look every 4 (mapsource.answer_within)
 
 
 @dataclass
@@ -71,8 +65,11 @@ class StepState:
 class PlanProgress:
     """One episode's progress along one level plan."""
 
-    def __init__(self, plan: Plan, machinery: Machinery, dg: DoomGrid,
-                 answer_within: int = ANSWER_WITHIN_DEFAULT) -> None:
+    def __init__(self, plan: Plan, machinery: Machinery, dg: DoomGrid, answer_within: int) -> None:
+        """`answer_within`: the observations after a press within which a sector it moves must have
+        moved (the map source's count: a second of game time and a look at the live heights), or
+        the press counts as not taken by the engine (the use ray turned off the line mid-press, or
+        fell short) and the switch is pressed again, at most AGAIN_AT_MOST times."""
         self.plan, self.machinery, self.dg = plan, machinery, dg
         self.answer_within = answer_within
         self.states = [StepState(s, i) for i, s in enumerate(plan.steps)]
@@ -167,11 +164,8 @@ class PlanProgress:
             moved = self._moved(step.sectors)
             state.seen_moved |= moved
             if later is not None and not later.done and state.seen_moved and not moved:
-                state.done, state.how, state.seen_moved, state.entered = False, "", False, False
-                state.again += 1
-                last_time = "; the last time" if state.again == AGAIN_AT_MOST else ""
-                self.notes.append(f"plan step {state.index + 1} again: its sectors went back before"
-                                  f" step {later.index + 1} was done{last_time}")
+                last_time = "; the last time" if state.again + 1 == AGAIN_AT_MOST else ""
+                self._again(state, f"its sectors went back before step {later.index + 1} was done{last_time}")
 
     def _undo_unanswered(self) -> None:
         """A step counted done by a press after which none of its sectors has moved within
@@ -190,10 +184,14 @@ class PlanProgress:
             state.pressed_at = None
             if state.again >= AGAIN_AT_MOST:
                 continue
-            state.done, state.how, state.seen_moved, state.entered = False, "", False, False
-            state.again += 1
-            self.notes.append(f"plan step {state.index + 1} again: pressed, but nothing it moves moved in "
-                              f"{waited} decisions (the engine did not take the press)")
+            self._again(state, f"pressed, but nothing it moves moved in {waited} decisions "
+                               f"(the engine did not take the press)")
+
+    def _again(self, state: StepState, why: str) -> None:
+        """The step is to be set off again (counted in `again`), with a note why."""
+        state.done, state.how, state.seen_moved, state.entered = False, "", False, False
+        state.again += 1
+        self.notes.append(f"plan step {state.index + 1} again: {why}")
 
     def _heights(self, sectors) -> tuple[tuple[float, float], ...]:
         return tuple((float(self.dg.floors[s]), float(self.dg.ceilings[s])) for s in sectors)
